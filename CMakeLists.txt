@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(dacrt VERSION 0.1.0 LANGUAGES CXX)
+
+# Divide-and-conquer ray tracing (DACRT): engine, benchmark and tests.
+# Every dependency comes from Debian 12 packages through find_package; scripts/setup_debian.sh installs them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DACRT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DACRT_BUILD_BENCH "Build dacrt-bench" ON)
+# The default build runs on any x86-64 machine: the hot kernels are compiled once per ISA and picked at run time
+# (engine/simd/isa.h). Turning this off leaves only the portable scalar kernels.
+option(DACRT_ENABLE_ISA_DISPATCH "Compile AVX2 and AVX-512 kernels and choose one at run time" ON)
+
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Bit-identical results across ISAs and between DACRT and the brute-force oracle need the same IEEE operations
+# everywhere: no fused multiply-add contraction, no fast-math.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+
+add_subdirectory(engine)
+if(DACRT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DACRT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

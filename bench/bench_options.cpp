@@ -1,0 +1,171 @@
+#include "bench_options.h"
+
+#include <algorithm>
+#include <charconv>
+#include <limits>
+#include <stdexcept>
+
+#include "bench_methods.h"
+
+namespace dacrt::bench {
+namespace {
+
+template <typename Int>
+Int parse_integer(const std::string& option, const std::string& text, Int lo, Int hi) {
+  Int value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw std::invalid_argument(option + ": '" + text + "' is not an integer");
+  }
+  if (value < lo || value > hi) {
+    throw std::invalid_argument(option + ": " + text + " is out of range [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]");
+  }
+  return value;
+}
+
+/// Comma-separated items, none empty, none repeated.
+std::vector<std::string> parse_list(const std::string& option, const std::string& text) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) throw std::invalid_argument(option + ": empty item in '" + text + "'");
+    if (std::find(items.begin(), items.end(), item) != items.end()) {
+      throw std::invalid_argument(option + ": '" + item + "' is given twice");
+    }
+    items.push_back(item);
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
+KernelIsa parse_isa(const std::string& text) {
+  if (text == "auto") return KernelIsa::automatic;
+  if (text == "scalar") return KernelIsa::scalar;
+  if (text == "avx2") return KernelIsa::avx2;
+  if (text == "avx512") return KernelIsa::avx512;
+  throw std::invalid_argument("--isa: '" + text + "' is not one of auto, scalar, avx2, avx512");
+}
+
+}  // namespace
+
+std::string isa_name(KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::automatic: return "auto";
+    case KernelIsa::scalar: return "scalar";
+    case KernelIsa::avx2: return "avx2";
+    case KernelIsa::avx512: return "avx512";
+  }
+  return "unknown";
+}
+
+std::string bench_usage() {
+  return
+      "usage: dacrt-bench [--scene FILE.glb|FILE.gltf|NAME]... [--sizes 512,1024,2048,4096] [--spp 4]\n"
+      "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
+      "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
+      "\n"
+      "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
+      "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable;\n"
+      "               default: every procedural scene\n"
+      "  --sizes L    square image sizes (default 512,1024)\n"
+      "  --spp N      camera rays per pixel (default 4)\n"
+      "  --kinds L    primary: camera rays; secondary: mirror rays from the primary hits; diffuse:\n"
+      "               cosine-distributed bounces from the primary hits (default primary)\n"
+      "  --methods L  afra, ours, embree, naive, ours-no-split-cost, ours-no-order, ours-no-skip\n"
+      "               (default afra,ours,embree)\n"
+      "  --threads N  threads per trace (default 1, the seed paper's setting)\n"
+      "  --ablation   also run ours with each of its three mechanisms switched off in turn\n"
+      "  --json F     write every result, with all counters, to F\n"
+      "  --seed S     seed of the pixel jitter and the diffuse bounces (default 1)\n"
+      "  --repeat N   trace each stream N times and report the fastest (default 1)\n"
+      "  --isa I      SIMD kernels of the DACRT methods (default auto)\n"
+      "Exit status: 0 on success, 2 for bad arguments, 1 for other errors, 3 when two DACRT methods\n"
+      "disagree on some ray's closest hit (the results are still printed and written).\n";
+}
+
+BenchOptions parse_bench_options(const std::vector<std::string>& args) {
+  BenchOptions o;
+  bool scenes_given = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string option = args[i], value;
+    bool has_inline_value = false;
+    if (const size_t eq = option.find('='); option.starts_with("--") && eq != std::string::npos) {
+      value = option.substr(eq + 1);
+      option = option.substr(0, eq);
+      has_inline_value = true;
+    }
+    const auto take_value = [&]() -> std::string {
+      if (has_inline_value) return value;
+      if (i + 1 >= args.size()) throw std::invalid_argument(option + " needs a value");
+      return args[++i];
+    };
+    if (option == "--help" || option == "-h") {
+      o.help = true;
+    } else if (option == "--ablation") {
+      if (has_inline_value) throw std::invalid_argument("--ablation takes no value");
+      o.ablation = true;
+    } else if (option == "--scene") {
+      const std::string scene = take_value();
+      if (scene.empty()) throw std::invalid_argument("--scene: empty scene name");
+      if (!scenes_given) o.scenes.clear();
+      scenes_given = true;
+      o.scenes.push_back(scene);
+    } else if (option == "--sizes") {
+      o.sizes.clear();
+      for (const std::string& s : parse_list(option, take_value())) o.sizes.push_back(parse_integer(option, s, 1, 65535));
+    } else if (option == "--spp") {
+      o.spp = parse_integer(option, take_value(), 1, 1 << 16);
+    } else if (option == "--kinds") {
+      o.kinds = parse_list(option, take_value());
+      for (const std::string& k : o.kinds) {
+        if (k != "primary" && k != "secondary" && k != "diffuse") {
+          throw std::invalid_argument("--kinds: '" + k + "' is not one of primary, secondary, diffuse");
+        }
+      }
+    } else if (option == "--methods") {
+      o.methods = parse_list(option, take_value());
+      for (const std::string& m : o.methods) {
+        if (!is_known_method(m)) {
+          std::string known;
+          for (const std::string& name : tracer_names()) known += name + ", ";
+          for (const std::string& name : ablation_method_names()) known += name + ", ";
+          known.resize(known.size() - 2);
+          throw std::invalid_argument("--methods: unknown method '" + m + "' (known: " + known + ")");
+        }
+      }
+    } else if (option == "--threads") {
+      o.threads = parse_integer(option, take_value(), 1, 4096);
+    } else if (option == "--json") {
+      o.json_path = take_value();
+      if (o.json_path.empty()) throw std::invalid_argument("--json: empty file name");
+    } else if (option == "--seed") {
+      o.seed = parse_integer<uint64_t>(option, take_value(), 0, std::numeric_limits<uint64_t>::max());
+    } else if (option == "--repeat") {
+      o.repeat = parse_integer(option, take_value(), 1, 1000);
+    } else if (option == "--isa") {
+      o.isa = parse_isa(take_value());
+    } else if (option.starts_with("-")) {
+      throw std::invalid_argument("unknown option '" + option + "'");
+    } else {
+      throw std::invalid_argument("unexpected argument '" + option + "' (scenes are given with --scene)");
+    }
+  }
+  for (const int size : o.sizes) {
+    if (uint64_t(size) * uint64_t(size) * uint64_t(o.spp) > std::numeric_limits<uint32_t>::max()) {
+      throw std::invalid_argument("--sizes/--spp: " + std::to_string(size) + "^2 x " + std::to_string(o.spp) +
+                                  " rays exceed 2^32 - 1");
+    }
+  }
+  if (o.ablation) {
+    for (const std::string& m : ablation_method_names()) {
+      if (std::find(o.methods.begin(), o.methods.end(), m) == o.methods.end()) o.methods.push_back(m);
+    }
+  }
+  return o;
+}
+
+}  // namespace dacrt::bench

@@ -1,0 +1,34 @@
+#pragma once
+// The command line of dacrt-bench: which scenes, image sizes, ray kinds and methods to measure, and how.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "trace/tracer.h"
+
+namespace dacrt::bench {
+
+struct BenchOptions {
+  std::vector<std::string> scenes;                    ///< files or procedural names; empty = every procedural scene
+  std::vector<int> sizes{512, 1024};                  ///< square images, width = height
+  int spp = 4;                                        ///< camera rays per pixel
+  std::vector<std::string> kinds{"primary"};          ///< primary, secondary (mirror), diffuse
+  std::vector<std::string> methods{"afra", "ours", "embree"};
+  int threads = 1;
+  bool ablation = false;                              ///< also run `ours` with each mechanism off in turn
+  std::string json_path;                              ///< empty: no JSON
+  uint64_t seed = 1;
+  int repeat = 1;                                     ///< runs per trace; the minimum time is reported
+  KernelIsa isa = KernelIsa::automatic;
+  bool help = false;
+};
+
+/// Parses argv[1..] (without the program name). Throws std::invalid_argument naming the bad argument.
+BenchOptions parse_bench_options(const std::vector<std::string>& args);
+
+std::string bench_usage();
+
+std::string isa_name(KernelIsa isa);
+
+}  // namespace dacrt::bench

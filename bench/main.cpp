@@ -1,0 +1,50 @@
+// dacrt-bench: times closest-hit tracing with the DACRT methods and Embree over the seed paper's workloads
+// (image sizes x ray kinds, Nabata et al. 2013 §5) and checks that the methods agree. Usage: --help.
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench_options.h"
+#include "bench_runner.h"
+#include "machine_info.h"
+#include "report_json.h"
+#include "report_table.h"
+
+int main(int argc, char** argv) {
+  using namespace dacrt::bench;
+  BenchOptions options;
+  try {
+    options = parse_bench_options(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "dacrt-bench: " << e.what() << "\n" << "run 'dacrt-bench --help' for usage\n";
+    return 2;
+  }
+  if (options.help) {
+    std::cout << bench_usage();
+    return 0;
+  }
+  try {
+    const MachineInfo machine = probe_machine();
+    std::cerr << "dacrt-bench on " << machine.cpu_model << " (" << machine.logical_cpus << " logical CPUs), isa "
+              << isa_name(options.isa) << ", threads " << options.threads << ", repeat " << options.repeat << "\n";
+    const BenchRun run = run_benchmark(options, std::cerr);
+    print_table(run.results, options.methods, std::cout);
+    print_summary(run.results, options.methods, std::cout);
+    if (!options.json_path.empty()) {
+      write_json_report(run.results, options, options.json_path);
+      std::cerr << "wrote " << run.results.size() << " results to " << options.json_path << "\n";
+    }
+    if (run.dacrt_disagreements > 0) {
+      std::cout << "WARNING: " << run.dacrt_disagreements
+                << " DACRT results disagree with the reference DACRT method (see the log above)\n";
+      return 3;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "dacrt-bench: " << e.what() << "\n";
+    return 1;
+  }
+}

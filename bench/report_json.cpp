@@ -1,0 +1,75 @@
+#include "report_json.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "machine_info.h"
+
+namespace dacrt::bench {
+namespace {
+
+nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
+  const TraceStats& s = r.stats;
+  nlohmann::json j{
+      {"scene", r.scene},
+      {"triangles", r.triangles},
+      {"size", r.size},
+      {"spp", r.spp},
+      {"kind", r.kind},
+      {"method", r.method},
+      {"threads", r.threads},
+      {"rays", r.rays},
+      {"build_ms", r.build_ms},
+      {"trace_ms", r.trace_ms},
+      {"ray_box_tests", s.ray_box_tests},
+      {"ray_triangle_tests", s.ray_triangle_tests},
+      {"nodes", s.nodes},
+      {"skipped_filterings", s.skipped_filterings},
+      {"leaves", s.leaves},
+      {"sample_box_tests", s.sample_box_tests},
+      {"sampled_nodes", s.sampled_nodes},
+      {"sampled_rays", s.sampled_rays},
+      {"median_fallbacks", s.median_fallbacks},
+      {"max_depth", s.max_depth},
+      {"setup_ms", s.setup_ms},
+      {"traverse_ms", s.traverse_ms},
+      {"hits", r.hits},
+      {"mismatches", r.mismatches},
+      {"t_mismatches", r.t_mismatches},
+      {"reference", r.reference},
+      {"mrays_per_s", r.mrays_per_s()},
+      // NaN (peak not resettable) is written as null by nlohmann-json.
+      {"peak_rss_mb", r.peak_rss_mb},
+      {"rss_before_mb", r.rss_before_mb},
+      {"peak_rss_reset", r.peak_reset},
+      {"tracer_bytes_per_ray", r.tracer_bytes_per_ray},
+      {"bytes_per_ray", r.bytes_per_ray},
+      {"seed", options.seed},
+      {"repeat", options.repeat},
+  };
+  return j;
+}
+
+}  // namespace
+
+void write_json_report(const std::vector<BenchResult>& results, const BenchOptions& options, const std::string& path) {
+  const MachineInfo machine = probe_machine();
+  nlohmann::json doc;
+  doc["machine"] = {
+      {"cpu_model", machine.cpu_model},
+      {"logical_cpus", machine.logical_cpus},
+      {"isa", isa_name(options.isa)},
+      {"cpu_has_avx2", machine.has_avx2},
+      {"cpu_has_avx512f", machine.has_avx512f},
+  };
+  doc["results"] = nlohmann::json::array();
+  for (const BenchResult& r : results) doc["results"].push_back(result_json(r, options));
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot open '" + path + "' for writing");
+  out << doc.dump(2) << "\n";
+  if (!out) throw std::runtime_error("failed writing '" + path + "'");
+}
+
+}  // namespace dacrt::bench

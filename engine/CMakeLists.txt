@@ -1,0 +1,13 @@
+# The engine, one static library per folder; dependencies point downward only:
+#   math (header-only) <- scene, rays <- dacrt, embree_ref <- trace (factory, naive oracle) = dacrt::engine
+
+add_library(dacrt_math INTERFACE)
+target_include_directories(dacrt_math INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(dacrt::math ALIAS dacrt_math)
+
+add_subdirectory(simd)
+add_subdirectory(scene)
+add_subdirectory(rays)
+add_subdirectory(dacrt)
+add_subdirectory(embree_ref)
+add_subdirectory(trace)

@@ -1,0 +1,68 @@
+#pragma once
+// Every parameter of the two DACRT methods in one place. Defaults follow the papers where they state a value
+// (see ../shared/DACRT-NOTES.md §7); the rest are our choices, marked [D] and measured with dacrt-bench.
+
+#include <cstdint>
+#include <string>
+
+namespace dacrt {
+
+/// How N_s rays are drawn from a node's rays (Nabata et al. Fig. 9 compares sampling methods).
+enum class RaySampling {
+  strided,  ///< every |R|/N_s-th ray from a pseudo-random offset: stratified over the node's (sorted) rays [D]
+  random,   ///< uniform with replacement, from a per-node deterministic generator
+  first,    ///< the first N_s rays of the node
+};
+
+struct DacrtConfig {
+  /// K: bins over the centroid bounds of the longest axis; K-1 candidate splits. Not given by the papers;
+  /// reimplementations use 4-32 [D: 16].
+  int bin_count = 16;
+  /// A node becomes a brute-force leaf when it holds fewer rays than this (Áfra: 8).
+  int leaf_max_rays = 8;
+  /// ... or fewer triangles than this (Áfra: 8).
+  int leaf_max_triangles = 8;
+  /// C_T and C_I of the split cost C = C_T + C_I (p_L N_L + p_R N_R), Nabata eq. 2; 1 and 1 as in every
+  /// reimplementation, the paper's values were not found.
+  float traversal_cost = 1.f;
+  float intersection_cost = 1.f;
+
+  /// Mechanism 1 (Nabata §4.2): split cost from the fraction alpha of sampled rays that hit each child box,
+  /// instead of Áfra's surface-area ratio.
+  bool ray_sampled_split_cost = false;
+  /// Mechanism 2 (Nabata §4.3): visit first the child that more sampled rays enter first, instead of the side
+  /// the node's first ray points to.
+  bool sampled_traversal_order = false;
+  /// Mechanism 3 (Nabata §4.4): pass all rays to a child unfiltered when its alpha exceeds skip_alpha_threshold.
+  bool skip_filtering = false;
+
+  /// N_s: rays sampled per node (Nabata §4.1: 100).
+  int sample_count = 100;
+  /// Nodes with fewer rays take Áfra's step (SAH, first-ray order, always filter) (Nabata §4.1: 1000).
+  int sampling_min_rays = 1000;
+  /// 1 - C_bv / (C_child N_child), ~0.5 for a box node (Nabata eqs. 5-6).
+  float skip_alpha_threshold = 0.5f;
+  RaySampling sampling = RaySampling::strided;
+  /// Nabata Algorithm 2 counts a sample that misses both candidate boxes toward n_R (inf < inf is false).
+  /// false counts it for neither side [D, an option to measure].
+  bool double_miss_counts_right = true;
+
+  /// Depth beyond which splits are object medians, so the recursion depth stays O(log |T|) on any input
+  /// (all centroids equal, one huge triangle among tiny ones) [D].
+  int median_split_depth = 48;
+
+  /// Áfra 2012: binned SAH, first-ray order, always filter.
+  static DacrtConfig afra() { return {}; }
+  /// Nabata et al. 2013: all three ray-aware mechanisms.
+  static DacrtConfig ours() {
+    DacrtConfig c;
+    c.ray_sampled_split_cost = c.sampled_traversal_order = c.skip_filtering = true;
+    return c;
+  }
+  bool any_sampling_mechanism() const { return ray_sampled_split_cost || sampled_traversal_order || skip_filtering; }
+};
+
+/// Throws std::invalid_argument naming the first field out of range.
+void validate_config(const DacrtConfig& config);
+
+}  // namespace dacrt

@@ -1,0 +1,22 @@
+#pragma once
+// The divide-and-conquer recursion shared line for line by `afra` and `ours` (what differs is node_split.cpp):
+// a node is a set of rays and a set of triangles; it is a brute-force leaf below the thresholds, otherwise its
+// triangles are split in two and each child receives the rays that can reach it (Keller & Wächter 2011,
+// Mora 2011, Áfra 2012). Both index arrays are partitioned in place: memory is O(R + T), known in advance.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "dacrt/traversal_context.h"
+
+namespace dacrt {
+
+/// Traces ray_ids[0, ray_count) (already filtered against, or passed down to, this node) against
+/// tri_ids[0, tri_count), whose exact bounds are `box`.
+void trace_node(TraversalContext& ctx, uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
+                const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
+
+/// The whole recursion for one chunk: filters the rays against the scene box, then trace_node at the root.
+void trace_chunk(TraversalContext& ctx, uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids);
+
+}  // namespace dacrt

@@ -1,0 +1,99 @@
+#include "dacrt/dacrt_tracer.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+
+#include "dacrt/conservative_box.h"
+#include "dacrt/dacrt_recursion.h"
+
+namespace dacrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+}  // namespace
+
+DacrtTracer::DacrtTracer(std::string name, const TracerOptions& options)
+    : name_(std::move(name)), options_(options), kernels_(kernels_for(options.isa)) {
+  validate_config(options_.dacrt);
+  if (options_.threads < 1) throw std::invalid_argument("threads must be at least 1");
+  if (options_.chunks_per_thread < 1) throw std::invalid_argument("chunks_per_thread must be at least 1");
+}
+
+void DacrtTracer::set_scene(const TriangleMesh& mesh) {
+  const auto start = Clock::now();
+  validate_mesh(mesh, name_ + " scene");
+  soup_ = TriangleSoup::from_mesh(mesh);
+  build_ms_ = ms_since(start);
+}
+
+TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) { return trace(rays, hits, false); }
+
+TraceStats DacrtTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
+  TraceStats stats = trace(rays, occlusion_hits_, true);
+  occluded.resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) occluded[i] = occlusion_hits_.prim[i] != HitStream::kNoHit;
+  return stats;
+}
+
+TraceStats DacrtTracer::trace(const RayStream& rays, HitStream& hits, bool any_hit) {
+  const auto start = Clock::now();
+  TraceStats stats;
+  stats.rays = rays.size();
+  prepared_.prepare(rays, hits, options_.threads);
+  const size_t n = rays.size();
+  if (n == 0 || soup_.size() == 0) {
+    stats.setup_ms = stats.trace_ms = ms_since(start);
+    return stats;
+  }
+  ray_ids_.resize(n);
+  std::iota(ray_ids_.begin(), ray_ids_.end(), 0u);
+  ray_scratch_.resize(n);
+  const float scene_scale = std::max(max_abs_component(soup_.scene_bounds.lo), max_abs_component(soup_.scene_bounds.hi));
+  const float absolute_padding = kAbsoluteBoxPaddingScale * (scene_scale + prepared_.max_abs_origin());
+  stats.setup_ms = ms_since(start);
+
+  // One thread: one recursion over the whole stream (the seed paper's setting). More: the stream is cut into
+  // contiguous chunks (coherent pieces of a camera stream), each an independent recursion with its own triangle
+  // index array; the chunks share no ray, so they share no write.
+  const int threads = options_.threads;
+  const size_t chunks = threads == 1 ? 1 : std::min(n, size_t(threads) * size_t(options_.chunks_per_thread));
+  const auto traverse_start = Clock::now();
+  std::mutex stats_mutex;
+  tbb::enumerable_thread_specific<std::vector<uint32_t>> tri_ids_per_thread;
+  auto run_chunk = [&](size_t chunk) {
+    const size_t begin = n * chunk / chunks, end = n * (chunk + 1) / chunks;
+    std::vector<uint32_t>& tri_ids = tri_ids_per_thread.local();
+    tri_ids.resize(soup_.size());
+    std::iota(tri_ids.begin(), tri_ids.end(), 0u);
+    auto ctx = std::make_unique<TraversalContext>(TraversalContext{kernels_, options_.dacrt, soup_,
+                                                                   prepared_.arrays(), ray_scratch_.data() + begin,
+                                                                   absolute_padding, any_hit, {}, {}});
+    trace_chunk(*ctx, ray_ids_.data() + begin, end - begin, tri_ids.data());
+    std::lock_guard lock(stats_mutex);
+    stats.merge_counters(ctx->stats);
+  };
+  if (chunks == 1) {
+    run_chunk(0);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), chunks, [&](size_t chunk) { run_chunk(chunk); });
+    });
+  }
+  stats.rays = n;
+  stats.traverse_ms = ms_since(traverse_start);
+  stats.trace_ms = ms_since(start);
+  return stats;
+}
+
+}  // namespace dacrt

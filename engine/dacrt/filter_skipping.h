@@ -1,0 +1,13 @@
+#pragma once
+// Mechanism 3 of Nabata et al. 2013 (§4.4, eqs. 3-6): skip ray filtering where it does not pay.
+// Filtering n rays into a child costs n C_bv and saves the (1 - alpha) n rays that miss it their cost in the
+// child, about C_child N_child each:  C_filter = n C_bv + alpha n C_child N_child  (eq. 3),
+// C_skip = n C_child N_child (eq. 4), so skipping pays when alpha > 1 - C_bv / (C_child N_child) (eq. 5); for a
+// box node N_child = 2 and C_child ~ C_bv, hence alpha > 0.5 (eq. 6). Skipping passes a superset of the rays,
+// so it can only cost time, never a hit.
+
+namespace dacrt {
+
+inline bool should_skip_filtering(float child_alpha, float alpha_threshold) { return child_alpha > alpha_threshold; }
+
+}  // namespace dacrt

@@ -1,0 +1,72 @@
+#pragma once
+// The hot loops of DACRT behind one table of function pointers, compiled once per ISA (scalar, AVX2, AVX-512)
+// from the same templates (kernels_impl.h) and chosen at run time. `afra` and `ours` call the same table: any
+// speed difference between them is the method's, not the kernels'.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "trace/tracer.h"
+
+namespace dacrt {
+
+/// The tracer's per-call view of a ray stream. thit starts at the ray's tmax and shrinks as hits are found;
+/// an occluded shadow ray gets thit = kOccludedThit so that every later box and triangle test rejects it.
+struct RayArrays {
+  const float *ox, *oy, *oz;
+  const float *dx, *dy, *dz;
+  const float *ix, *iy, *iz;  ///< 1/d with zeros replaced by +-FLT_MAX, so no box test meets 0 * inf
+  const float* tmin;
+  float* thit;
+  uint32_t* prim;
+};
+inline constexpr float kOccludedThit = -1.f;
+
+/// A child box as the filter sees it: already padded outward (engine/dacrt/conservative_box.h).
+struct FilterBox {
+  float lo[3], hi[3];
+};
+
+/// Sampled rays copied out contiguously, so the candidate tests read no index arrays.
+inline constexpr int kMaxSamples = 256;
+struct SampleRays {
+  alignas(64) float ox[kMaxSamples], oy[kMaxSamples], oz[kMaxSamples];
+  alignas(64) float ix[kMaxSamples], iy[kMaxSamples], iz[kMaxSamples];
+  alignas(64) float tmin[kMaxSamples], thit[kMaxSamples];
+  int count = 0;
+};
+
+/// Nabata et al. Algorithm 2, per candidate split j: how many samples hit V_L and V_R (c_L, c_R) and how many
+/// enter V_L first or V_R first (n_L, n_R).
+struct CandidateCounts {
+  uint32_t hits_left = 0, hits_right = 0, first_left = 0, first_right = 0;
+};
+
+struct KernelTable {
+  const char* name;
+  int width;  ///< SIMD lanes
+  /// Stable in-place partition of ids[0, n): rays whose live segment [tmin, thit] meets the box come first.
+  /// Returns their count. `scratch` holds n entries.
+  size_t (*filter_rays)(const RayArrays&, const FilterBox&, uint32_t* ids, size_t n, uint32_t* scratch);
+  /// Brute force: every ray of ray_ids against every triangle of tri_ids (9 floats each in `vertices`), the
+  /// watertight test of Woop, Benthin and Wald (JCGT 2013). Closest hit: smaller t wins, ties the lower index.
+  void (*leaf_closest)(const RayArrays&, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+                       const uint32_t* tri_ids, size_t tri_count);
+  /// Any hit: the first accepted triangle marks the ray occluded.
+  void (*leaf_any)(const RayArrays&, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+                   const uint32_t* tri_ids, size_t tri_count);
+  /// Nabata et al. Algorithm 2 for all samples against `candidate_count` pairs of boxes.
+  void (*count_sample_hits)(const SampleRays&, const FilterBox* left, const FilterBox* right, int candidate_count,
+                            bool double_miss_counts_right, CandidateCounts* out);
+};
+
+/// The kernels for `isa`; `automatic` takes the widest the CPU supports. Throws std::invalid_argument if the
+/// CPU (or the build) lacks the requested ISA.
+const KernelTable& kernels_for(KernelIsa isa);
+
+// Per-ISA tables, defined in kernels_<isa>.cpp.
+const KernelTable& scalar_kernels();
+const KernelTable* avx2_kernels();    ///< nullptr when the build has no AVX2 kernels
+const KernelTable* avx512_kernels();  ///< nullptr when the build has no AVX-512 kernels
+
+}  // namespace dacrt

@@ -1,0 +1,204 @@
+#pragma once
+// The DACRT kernels written once over an ISA type S (engine/simd/vector_*.h) and instantiated per ISA in
+// kernels_<isa>.cpp. Every instantiation performs the same IEEE operations in the same order lane by lane
+// (no FMA contraction: -ffp-contract=off), so the scalar, AVX2 and AVX-512 tables give bit-identical hits.
+// Internal linkage, like the vector types (see engine/simd/vector_scalar.h).
+
+#include <cstring>
+#include <limits>
+
+#include "dacrt/conservative_box.h"
+#include "dacrt/kernels/kernel_table.h"
+#include "simd/vector_scalar.h"
+
+namespace dacrt {
+namespace {
+
+template <class S>
+struct KernelsFor {
+  using F = typename S::F;
+  using I = typename S::I;
+  using M = typename S::M;
+  static constexpr int W = S::width;
+
+  /// Slab test of the live segment [tmin, thit] against a box (DACRT-NOTES §6.2). The reciprocals are finite
+  /// (zero-fixed), so no lane computes 0 * inf; the resulting interval is widened by kSlabWidening relative on
+  /// both ends (pbrt-v4 widens the far end by 1 + 2 gamma(3); we widen more and both ends, which only lets a
+  /// few more rays through). `entry` receives the unwidened entry distance for Nabata's n_L / n_R.
+  static M slab(const FilterBox& b, F ox, F oy, F oz, F ix, F iy, F iz, F tmin, F thit, F* entry) {
+    F t0 = S::mul(S::sub(S::broadcast(b.lo[0]), ox), ix);
+    F t1 = S::mul(S::sub(S::broadcast(b.hi[0]), ox), ix);
+    F tn = S::max(S::min(t0, t1), tmin);
+    F tf = S::min(S::max(t0, t1), thit);
+    t0 = S::mul(S::sub(S::broadcast(b.lo[1]), oy), iy);
+    t1 = S::mul(S::sub(S::broadcast(b.hi[1]), oy), iy);
+    tn = S::max(S::min(t0, t1), tn);
+    tf = S::min(S::max(t0, t1), tf);
+    t0 = S::mul(S::sub(S::broadcast(b.lo[2]), oz), iz);
+    t1 = S::mul(S::sub(S::broadcast(b.hi[2]), oz), iz);
+    tn = S::max(S::min(t0, t1), tn);
+    tf = S::min(S::max(t0, t1), tf);
+    if (entry) *entry = tn;
+    // Widen by multiplying, not adding |t| * w, so that an infinite end stays infinite instead of inf - inf.
+    const F zero = S::broadcast(0.f);
+    const F shrink = S::broadcast(1.f - kSlabWidening), grow = S::broadcast(1.f + kSlabWidening);
+    tn = S::mul(tn, S::select(S::gt(tn, zero), shrink, grow));
+    tf = S::mul(tf, S::select(S::gt(tf, zero), grow, shrink));
+    return S::le(tn, tf);
+  }
+
+  static size_t filter_rays(const RayArrays& r, const FilterBox& box, uint32_t* ids, size_t n, uint32_t* scratch) {
+    size_t pass = 0, fail = 0, i = 0;
+    // Full groups only: compress_store may write a whole vector, which stays inside [pass, i + W) <= n.
+    for (; i + W <= n; i += W) {
+      const I idx = S::load_i(ids + i);
+      const M inside = slab(box, S::gather(r.ox, idx), S::gather(r.oy, idx), S::gather(r.oz, idx),
+                            S::gather(r.ix, idx), S::gather(r.iy, idx), S::gather(r.iz, idx),
+                            S::gather(r.tmin, idx), S::gather(r.thit, idx), nullptr);
+      pass += S::compress_store(ids + pass, inside, idx);
+      fail += S::compress_store(scratch + fail, S::mnot(inside), idx);
+    }
+    using One = KernelsFor<simd::ScalarIsa>;
+    for (; i < n; ++i) {
+      const uint32_t id = ids[i];
+      const bool inside = One::slab(box, {r.ox[id]}, {r.oy[id]}, {r.oz[id]}, {r.ix[id]}, {r.iy[id]}, {r.iz[id]},
+                                    {r.tmin[id]}, {r.thit[id]}, nullptr).v;
+      if (inside) ids[pass++] = id; else scratch[fail++] = id;
+    }
+    std::memcpy(ids + pass, scratch, fail * sizeof(uint32_t));
+    return pass;
+  }
+
+  /// Picks component `kz` of (x, y, z) per lane, and the two that follow it cyclically (kx = kz+1, ky = kz+2).
+  /// The cyclic permutation is pbrt-v4's; it keeps orientation, and we accept either winding anyway.
+  struct Permutation {
+    M is_x, is_y;  // kz == 0, kz == 1 (else kz == 2)
+    F z(F x, F y, F zz) const { return S::select(is_x, x, S::select(is_y, y, zz)); }
+    F x(F xx, F y, F z) const { return S::select(is_x, y, S::select(is_y, z, xx)); }
+    F y(F x, F yy, F z) const { return S::select(is_x, z, S::select(is_y, x, yy)); }
+  };
+
+  template <bool AnyHit>
+  static void leaf(const RayArrays& r, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+                   const uint32_t* tri_ids, size_t tri_count) {
+    const F zero = S::broadcast(0.f);
+    for (size_t g = 0; g < ray_count; g += W) {
+      const int lanes = static_cast<int>(ray_count - g < size_t(W) ? ray_count - g : size_t(W));
+      const M active = S::first_lanes(lanes);
+      alignas(64) uint32_t id_lanes[W];
+      for (int k = 0; k < W; ++k) id_lanes[k] = ray_ids[g + (k < lanes ? k : 0)];  // pad with a valid ray
+      const I idx = S::load_i(id_lanes);
+      const F ox = S::gather(r.ox, idx), oy = S::gather(r.oy, idx), oz = S::gather(r.oz, idx);
+      const F dx = S::gather(r.dx, idx), dy = S::gather(r.dy, idx), dz = S::gather(r.dz, idx);
+      const F tmin = S::gather(r.tmin, idx);
+      F thit = S::gather(r.thit, idx);
+      I prim = S::gather_i(r.prim, idx);
+
+      // Per-ray constants of the watertight test (Woop et al. 2013 §3): kz = axis of the largest |d|, then the
+      // shear that maps the ray onto +z: Sx = dx/dz, Sy = dy/dz, Sz = 1/dz in the permuted frame.
+      const F ax = S::abs(dx), ay = S::abs(dy), az = S::abs(dz);
+      Permutation perm;
+      perm.is_x = S::mand(S::gt(ax, ay), S::gt(ax, az));
+      perm.is_y = S::mandnot(S::gt(ay, az), perm.is_x);
+      const F Dz = perm.z(dx, dy, dz), Dx = perm.x(dx, dy, dz), Dy = perm.y(dx, dy, dz);
+      const F Oz = perm.z(ox, oy, oz), Ox = perm.x(ox, oy, oz), Oy = perm.y(ox, oy, oz);
+      const F Sx = S::div(Dx, Dz), Sy = S::div(Dy, Dz), Sz = S::div(S::broadcast(1.f), Dz);
+
+      for (size_t j = 0; j < tri_count; ++j) {
+        const uint32_t tri = tri_ids[j];
+        const float* v = vertices + 9 * size_t(tri);
+        // Vertices relative to the origin, permuted per lane, then sheared (Woop et al. §3, steps 1-3).
+        F px[3], py[3], pz[3];
+        for (int c = 0; c < 3; ++c) {
+          const F X = S::broadcast(v[3 * c]), Y = S::broadcast(v[3 * c + 1]), Z = S::broadcast(v[3 * c + 2]);
+          pz[c] = S::sub(perm.z(X, Y, Z), Oz);
+          const F x = S::sub(perm.x(X, Y, Z), Ox), y = S::sub(perm.y(X, Y, Z), Oy);
+          px[c] = S::sub(x, S::mul(Sx, pz[c]));
+          py[c] = S::sub(y, S::mul(Sy, pz[c]));
+        }
+        // Edge functions from the shared vertices, so that neighbours compute bit-identical values along their
+        // common edge (and of opposite sign): no ray passes between them.
+        F e0 = S::sub(S::mul(px[2], py[1]), S::mul(py[2], px[1]));
+        F e1 = S::sub(S::mul(px[0], py[2]), S::mul(py[0], px[2]));
+        F e2 = S::sub(S::mul(px[1], py[0]), S::mul(py[1], px[0]));
+        const M on_edge = S::mand(active, S::mor(S::mor(S::eq(e0, zero), S::eq(e1, zero)), S::eq(e2, zero)));
+        if (S::any(on_edge)) refine_edges_in_double(on_edge, px, py, e0, e1, e2);  // Woop et al. §4.1
+        const M negative = S::mor(S::mor(S::lt(e0, zero), S::lt(e1, zero)), S::lt(e2, zero));
+        const M positive = S::mor(S::mor(S::gt(e0, zero), S::gt(e1, zero)), S::gt(e2, zero));
+        const F det = S::add(S::add(e0, e1), e2);
+        // Mixed signs: outside. det == 0: the ray lies in the triangle's plane, or the triangle is degenerate.
+        const M inside = S::mand(S::mandnot(active, S::mand(negative, positive)), S::neq(det, zero));
+        if (!S::any(inside)) continue;
+        const F z0 = S::mul(Sz, pz[0]), z1 = S::mul(Sz, pz[1]), z2 = S::mul(Sz, pz[2]);
+        const F t_scaled = S::add(S::add(S::mul(e0, z0), S::mul(e1, z1)), S::mul(e2, z2));
+        // Divide for every candidate, not only after a scaled early-out, so that accepting a hit never depends
+        // on the ray's current thit: the same (ray, triangle) gives the same t in any traversal order.
+        const F t = S::div(t_scaled, det);
+        const M in_segment = S::le(tmin, t);  // false for NaN
+        const I tri_v = S::broadcast_i(tri);
+        if constexpr (AnyHit) {
+          const M accept = S::mand(S::mand(inside, in_segment), S::le(t, thit));
+          thit = S::select(accept, S::broadcast(kOccludedThit), thit);
+          prim = S::select_i(accept, tri_v, prim);
+          if (!S::any(S::mandnot(active, S::lt(thit, zero)))) break;  // every ray of the group is occluded
+        } else {
+          const M closer = S::mor(S::lt(t, thit), S::mand(S::eq(t, thit), S::lt_u(tri_v, prim)));
+          const M accept = S::mand(S::mand(inside, in_segment), closer);
+          thit = S::select(accept, t, thit);
+          prim = S::select_i(accept, tri_v, prim);
+        }
+      }
+      for (int k = 0; k < lanes; ++k) {
+        r.thit[id_lanes[k]] = S::lane(thit, k);
+        r.prim[id_lanes[k]] = S::lane_i(prim, k);
+      }
+    }
+  }
+
+  /// An edge function that rounded to exactly 0 may have the wrong sign: recompute the three of that lane
+  /// in double, where the products of floats are exact (pbrt-v4 IntersectTriangle does the same).
+  static void refine_edges_in_double(M lanes, const F* px, const F* py, F& e0, F& e1, F& e2) {
+    const uint32_t bits = S::bits(lanes);
+    for (int k = 0; k < W; ++k) {
+      if (!(bits & (1u << k))) continue;
+      const double x0 = S::lane(px[0], k), y0 = S::lane(py[0], k), x1 = S::lane(px[1], k), y1 = S::lane(py[1], k);
+      const double x2 = S::lane(px[2], k), y2 = S::lane(py[2], k);
+      e0 = S::set_lane(e0, k, static_cast<float>(x2 * y1 - y2 * x1));
+      e1 = S::set_lane(e1, k, static_cast<float>(x0 * y2 - y0 * x2));
+      e2 = S::set_lane(e2, k, static_cast<float>(x1 * y0 - y1 * x0));
+    }
+  }
+
+  static void count_sample_hits(const SampleRays& s, const FilterBox* left, const FilterBox* right,
+                                int candidate_count, bool double_miss_counts_right, CandidateCounts* out) {
+    const F inf = S::broadcast(std::numeric_limits<float>::infinity());
+    for (int j = 0; j < candidate_count; ++j) {
+      CandidateCounts c;
+      for (int g = 0; g < s.count; g += W) {
+        const M active = S::first_lanes(s.count - g);
+        const F ox = S::load(s.ox + g), oy = S::load(s.oy + g), oz = S::load(s.oz + g);
+        const F ix = S::load(s.ix + g), iy = S::load(s.iy + g), iz = S::load(s.iz + g);
+        const F tmin = S::load(s.tmin + g), thit = S::load(s.thit + g);
+        F entry_left, entry_right;
+        const M hit_left = S::mand(active, slab(left[j], ox, oy, oz, ix, iy, iz, tmin, thit, &entry_left));
+        const M hit_right = S::mand(active, slab(right[j], ox, oy, oz, ix, iy, iz, tmin, thit, &entry_right));
+        // Algorithm 2: d = t_near on a hit, inf on a miss; the left child is first when d_L < d_R.
+        const F d_left = S::select(hit_left, entry_left, inf), d_right = S::select(hit_right, entry_right, inf);
+        const M left_first = S::mand(active, S::lt(d_left, d_right));
+        const M counted = double_miss_counts_right ? active : S::mor(hit_left, hit_right);
+        c.hits_left += __builtin_popcount(S::bits(hit_left));
+        c.hits_right += __builtin_popcount(S::bits(hit_right));
+        c.first_left += __builtin_popcount(S::bits(left_first));
+        c.first_right += __builtin_popcount(S::bits(S::mandnot(counted, left_first)));
+      }
+      out[j] = c;
+    }
+  }
+
+  static KernelTable table(const char* name) {
+    return {name, W, &filter_rays, &leaf<false>, &leaf<true>, &count_sample_hits};
+  }
+};
+
+}  // namespace
+}  // namespace dacrt

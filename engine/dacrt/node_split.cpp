@@ -1,0 +1,99 @@
+#include "dacrt/node_split.h"
+
+#include <cstring>
+
+#include "dacrt/filter_skipping.h"
+#include "dacrt/ray_sampled_split_cost.h"
+#include "dacrt/ray_sampler.h"
+#include "dacrt/sah_split_cost.h"
+#include "dacrt/traversal_order.h"
+#include "dacrt/triangle_binning.h"
+
+namespace dacrt {
+namespace {
+
+FilterBox to_filter_box(const BBox3f& b) {
+  return FilterBox{{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
+}
+
+/// Seeds the sampling of a node from what identifies it in the recursion, not from memory addresses.
+uint64_t node_key(size_t ray_count, size_t tri_count, const BBox3f& box, uint32_t depth) {
+  uint32_t bits[3];
+  std::memcpy(bits, &box.lo, sizeof bits);
+  return (uint64_t(depth) << 56) ^ (uint64_t(ray_count) << 24) ^ uint64_t(tri_count) ^
+         (uint64_t(bits[0]) << 32 | bits[1]) ^ (uint64_t(bits[2]) << 16);
+}
+
+float direction_on_axis(const RayArrays& rays, uint32_t ray, int axis) {
+  return axis == 0 ? rays.dx[ray] : (axis == 1 ? rays.dy[ray] : rays.dz[ray]);
+}
+
+}  // namespace
+
+NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids,
+                     size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth) {
+  const DacrtConfig& config = ctx.config;
+  NodeSplit split;
+  Binning binning;
+  SplitCandidates candidates;
+  const bool binned = depth < uint32_t(config.median_split_depth) &&
+                      bin_triangles(ctx.soup, tri_ids, tri_count, centroid_bounds, config.bin_count, binning,
+                                    candidates);
+  if (!binned) {
+    // Centroids that binning cannot separate, or a recursion this deep: an object median keeps the depth bounded.
+    const int axis = centroid_bounds.longest_axis();
+    const SplitBounds bounds = median_split(ctx.soup, axis, tri_ids, tri_count);
+    ++ctx.stats.median_fallbacks;
+    split.left = {bounds.left_box, bounds.left_centroids, bounds.left_count, true};
+    split.right = {bounds.right_box, bounds.right_centroids, tri_count - bounds.left_count, true};
+    split.left_first = first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_ids[0], axis));
+    return split;
+  }
+
+  // Nabata et al. §4.1: nodes with enough rays decide from N_s sampled rays; the others take Áfra's step.
+  const bool sampled = config.any_sampling_mechanism() && ray_count >= size_t(config.sampling_min_rays);
+  CandidateCounts counts[kMaxBins];
+  int sample_count = 0;
+  if (sampled) {
+    sample_rays(ctx.rays, ray_ids, ray_count, config.sample_count, config.sampling,
+                node_key(ray_count, tri_count, box, depth), ctx.samples);
+    sample_count = ctx.samples.count;
+    FilterBox left[kMaxBins], right[kMaxBins];
+    for (int j = 0; j < candidates.count; ++j) {
+      left[j] = to_filter_box(candidates.left_box[j]);
+      right[j] = to_filter_box(candidates.right_box[j]);
+    }
+    ctx.kernels.count_sample_hits(ctx.samples, left, right, candidates.count, config.double_miss_counts_right,
+                                  counts);
+    const uint64_t tests = 2ull * uint64_t(sample_count) * uint64_t(candidates.count);
+    ++ctx.stats.sampled_nodes;
+    ctx.stats.sampled_rays += uint64_t(sample_count);
+    ctx.stats.sample_box_tests += tests;
+    ctx.stats.ray_box_tests += tests;
+  }
+
+  const float area = box.surface_area();
+  const int j = (config.ray_sampled_split_cost && sampled)  // mechanism 1
+                    ? cheapest_ray_sampled_split(candidates, counts, sample_count, area, config)
+                    : cheapest_sah_split(candidates, area, config);
+  split.left_first = (config.sampled_traversal_order && sampled)  // mechanism 2
+                         ? sampled_order_visits_left_first(counts[j])
+                         : first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_ids[0], binning.axis));
+  if (config.skip_filtering && sampled) {  // mechanism 3
+    const float alpha_left = float(counts[j].hits_left) / float(sample_count);
+    const float alpha_right = float(counts[j].hits_right) / float(sample_count);
+    split.left.filter_rays = !should_skip_filtering(alpha_left, config.skip_alpha_threshold);
+    split.right.filter_rays = !should_skip_filtering(alpha_right, config.skip_alpha_threshold);
+  }
+
+  const size_t left_count = partition_triangles(ctx.soup, binning, candidates.last_left_bin[j], tri_ids, tri_count);
+  split.left.box = candidates.left_box[j];
+  split.left.centroid_bounds = candidates.left_centroids[j];
+  split.left.triangle_count = left_count;
+  split.right.box = candidates.right_box[j];
+  split.right.centroid_bounds = candidates.right_centroids[j];
+  split.right.triangle_count = tri_count - left_count;
+  return split;
+}
+
+}  // namespace dacrt

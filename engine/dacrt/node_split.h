@@ -1,0 +1,31 @@
+#pragma once
+// How a node is split: the one place where `afra` and `ours` differ. Each of Nabata et al.'s three mechanisms
+// is one call below, taken when its DacrtConfig switch is on and the node holds enough rays to sample;
+// otherwise the node takes Áfra's step (SAH split, first-ray order, always filter), as the seed prescribes
+// below 1,000 rays.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "dacrt/traversal_context.h"
+
+namespace dacrt {
+
+struct ChildNode {
+  BBox3f box;               ///< exact bounds of the child's triangles
+  BBox3f centroid_bounds;
+  size_t triangle_count = 0;
+  bool filter_rays = true;  ///< false: the child receives its parent's rays unfiltered (mechanism 3)
+};
+
+struct NodeSplit {
+  ChildNode left, right;    ///< left holds tri_ids[0, left.triangle_count) after the call
+  bool left_first = true;
+};
+
+/// Chooses the split of the node's triangles tri_ids[0, tri_count), partitions them in place and decides the
+/// order and the filtering of the two children.
+NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids,
+                     size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
+
+}  // namespace dacrt

@@ -1,0 +1,26 @@
+#pragma once
+// What one recursion (one chunk of the ray stream) carries down: read-only scene data and kernels, its own
+// index arrays and sample buffer, and its own statistics (merged after the chunk, no atomics).
+
+#include <cstdint>
+
+#include "dacrt/dacrt_config.h"
+#include "dacrt/kernels/kernel_table.h"
+#include "dacrt/triangle_soup.h"
+#include "trace/trace_stats.h"
+
+namespace dacrt {
+
+struct TraversalContext {
+  const KernelTable& kernels;
+  const DacrtConfig& config;
+  const TriangleSoup& soup;
+  RayArrays rays;
+  uint32_t* ray_scratch;     ///< as many entries as the chunk has rays: the filter's stable partition buffer
+  float absolute_padding;    ///< conservative_box.h: scale of the watertight test's tolerance
+  bool any_hit;
+  TraceStats stats;
+  SampleRays samples;
+};
+
+}  // namespace dacrt

@@ -1,0 +1,64 @@
+#pragma once
+// The Embree 3 reference tracer: the same Tracer interface as the DACRT methods, backed by Embree's BVH and its
+// stream API (rtcIntersect1M / rtcOccluded1M). Like Mitsuba's swappable scene_embree.inl backend, it is the one
+// place that sees embree3/rtcore.h; this header keeps Embree's handles behind a pimpl so nothing else needs them.
+//
+// Semantics differ from the DACRT tracers in two measure-zero ways, which is why cross-checks count mismatches:
+// Embree accepts hits with tnear < t <= tfar (a hit exactly at tmin is dropped), and at equal t it returns
+// whichever triangle its traversal met first, not the lower index.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "trace/tracer.h"
+
+namespace dacrt {
+
+struct EmbreeOptions {
+  /// RTC_SCENE_FLAG_ROBUST: watertight-leaning traversal, slower. Off by default because the reference numbers
+  /// should be what an Embree user gets out of the box.
+  bool robust = false;
+  /// Rays handed to one rtcIntersect1M / rtcOccluded1M call; also the unit of parallel work. 256 measured fastest
+  /// single-threaded on a 70K-triangle mesh with 1M random rays (64..1024 were within a few percent) [D].
+  int chunk_rays = 256;
+  /// Appended to the device configuration after "threads=N" (e.g. "isa=avx2" to pin Embree's kernels in a
+  /// benchmark). Empty by default.
+  std::string device_config;
+};
+
+class EmbreeTracer final : public Tracer {
+ public:
+  /// Creates the Embree device, limited to options.threads threads. Throws std::invalid_argument for
+  /// options.threads < 1 or embree.chunk_rays < 1, std::runtime_error when Embree refuses the device.
+  ///
+  /// Embree's "threads=N" becomes a process-wide tbb::global_control (the largest N over all live Embree devices):
+  /// while this tracer lives, every TBB parallel loop in the process, DACRT's included, runs on at most N threads.
+  explicit EmbreeTracer(const TracerOptions& options, const EmbreeOptions& embree = {});
+  ~EmbreeTracer() override;
+  EmbreeTracer(const EmbreeTracer&) = delete;
+  EmbreeTracer& operator=(const EmbreeTracer&) = delete;
+
+  std::string_view name() const override { return "embree"; }
+  /// Validates the mesh (SceneError), copies it into Embree buffers and commits a BVH (RTC_BUILD_QUALITY_MEDIUM).
+  /// Replaces any previous scene; if anything throws, the previous scene stays in place.
+  void set_scene(const TriangleMesh& mesh) override;
+  /// Wall time of the last set_scene, validation, copy and commit included.
+  double build_ms() const override { return build_ms_; }
+  /// Throws RayError for bad rays, std::logic_error before the first set_scene, std::runtime_error on an Embree
+  /// error. Resizes `hits` to the stream. Only rays, trace_ms and traverse_ms are filled in: Embree keeps no
+  /// counters we could report.
+  TraceStats trace_closest(const RayStream& rays, HitStream& hits) override;
+  /// As trace_closest; resizes `occluded` to the stream.
+  TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) override;
+
+ private:
+  struct Impl;  // owns the RTCDevice and RTCScene (embree_tracer.cpp)
+  std::unique_ptr<Impl> impl_;
+  double build_ms_ = 0;
+};
+
+/// The factory entry for "embree" (trace/tracer_factory.cpp).
+std::unique_ptr<Tracer> make_embree_tracer(const TracerOptions& options, const EmbreeOptions& embree = {});
+
+}  // namespace dacrt

@@ -1,0 +1,21 @@
+#pragma once
+// Where a render looks from: a look-at pose plus the vertical field of view, from a glTF camera node or framed.
+
+#include "math/bbox.h"
+#include "math/vec3.h"
+
+namespace dacrt {
+
+struct CameraPose {
+  Vec3f eye, target;
+  Vec3f up{0.f, 1.f, 0.f};  ///< need not be orthogonal to (target - eye), only not parallel to it
+  float vertical_fov_degrees = 45.f;
+};
+
+/// A default camera for `box`: looks at its centre from the +z side, 30 degrees round towards +x and 20 degrees
+/// up, far enough back that the box's bounding sphere fits the vertical field of view (so the whole box is
+/// visible at any aspect ratio >= 1). A flat or point-like box still gets a usable distance.
+/// Throws std::invalid_argument for an empty or non-finite box or a field of view outside (0, 180) degrees.
+CameraPose frame_bounds(const BBox3f& box, float vertical_fov_degrees = 45.f);
+
+}  // namespace dacrt

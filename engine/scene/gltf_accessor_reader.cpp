@@ -1,0 +1,259 @@
+#include "scene/gltf_accessor_reader.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+#include "scene/triangle_mesh.h"
+
+namespace dacrt::gltf {
+namespace {
+
+// An accessor without a bufferView is all zeros (glTF 2.0 specification, "Accessors") and costs memory without any data in the
+// file to bound it, so its count is capped; 64M elements is far above any real use of the feature.
+constexpr size_t kMaxZeroFilledElements = size_t{1} << 26;
+
+size_t component_size(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+  }
+}
+
+const char* component_type_name(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_INT: return "INT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+    default: return "an unknown component type";
+  }
+}
+
+const char* type_name(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    case TINYGLTF_TYPE_MAT2: return "MAT2";
+    case TINYGLTF_TYPE_MAT3: return "MAT3";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return "an unknown type";
+  }
+}
+
+[[noreturn]] void fail(const std::string& what, const std::string& problem) { throw SceneError(what + ": " + problem); }
+
+/// Checks that `count` elements of `element_size` bytes, `stride` bytes apart, starting `offset` bytes into
+/// buffer view `view_index`, lie inside the view and the view inside its buffer. Returns the first element.
+/// All comparisons are arranged so that no size_t product or sum can wrap.
+const unsigned char* locate(const tinygltf::Model& model, int view_index, size_t offset, size_t count,
+                            size_t element_size, size_t stride, const std::string& what) {
+  if (view_index < 0 || static_cast<size_t>(view_index) >= model.bufferViews.size()) {
+    std::ostringstream msg;
+    msg << "bufferView " << view_index << " is out of range (the file has " << model.bufferViews.size()
+        << " bufferViews)";
+    fail(what, msg.str());
+  }
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(view_index)];
+  const std::string view_what = what + ", bufferView " + std::to_string(view_index);
+  if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size()) {
+    std::ostringstream msg;
+    msg << "buffer " << view.buffer << " is out of range (the file has " << model.buffers.size() << " buffers)";
+    fail(view_what, msg.str());
+  }
+  const size_t buffer_size = model.buffers[static_cast<size_t>(view.buffer)].data.size();
+  if (view.byteOffset > buffer_size || view.byteLength > buffer_size - view.byteOffset) {
+    std::ostringstream msg;
+    msg << "bytes [" << view.byteOffset << ", " << view.byteOffset << " + " << view.byteLength
+        << ") run past the end of buffer " << view.buffer << " (" << buffer_size << " bytes)";
+    fail(view_what, msg.str());
+  }
+  if (count == 0) return nullptr;
+  // The last element ends at offset + (count - 1) stride + element_size, which must not pass byteLength.
+  const size_t length = view.byteLength;
+  if (offset > length || element_size > length - offset || (count - 1) > (length - offset - element_size) / stride) {
+    std::ostringstream msg;
+    msg << count << " elements of " << element_size << " bytes with stride " << stride << " from byte offset "
+        << offset << " run past the end of the bufferView (" << length << " bytes)";
+    fail(view_what, msg.str());
+  }
+  return model.buffers[static_cast<size_t>(view.buffer)].data.data() + view.byteOffset + offset;
+}
+
+/// Calls store(element_index, bytes) for every element the accessor defines: the dense elements from its
+/// bufferView (none when it has no bufferView: the caller's zero-initialised output stands), then the sparse
+/// substitutions, which override them (glTF 2.0 specification, "Sparse Accessors").
+template <typename Store>
+void for_each_element(const tinygltf::Model& model, const tinygltf::Accessor& accessor, size_t element_size,
+                      const std::string& what, Store&& store) {
+  if (accessor.bufferView >= 0) {
+    const auto& views = model.bufferViews;
+    size_t stride = element_size;
+    if (static_cast<size_t>(accessor.bufferView) < views.size() &&
+        views[static_cast<size_t>(accessor.bufferView)].byteStride != 0) {
+      stride = views[static_cast<size_t>(accessor.bufferView)].byteStride;
+      if (stride < element_size) {
+        std::ostringstream msg;
+        msg << "byteStride " << stride << " of bufferView " << accessor.bufferView << " is smaller than the "
+            << element_size << "-byte element";
+        fail(what, msg.str());
+      }
+    }
+    const unsigned char* first =
+        locate(model, accessor.bufferView, accessor.byteOffset, accessor.count, element_size, stride, what);
+    for (size_t i = 0; i < accessor.count; ++i) store(i, first + i * stride);
+  }
+  if (!accessor.sparse.isSparse) return;
+
+  const auto& sparse = accessor.sparse;
+  const std::string sparse_what = what + ", sparse";
+  if (sparse.count < 0 || static_cast<size_t>(sparse.count) > accessor.count) {
+    std::ostringstream msg;
+    msg << "count " << sparse.count << " is not in [0, " << accessor.count << "]";
+    fail(sparse_what, msg.str());
+  }
+  if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(sparse_what, "negative byteOffset");
+  const int index_type = sparse.indices.componentType;
+  if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+    fail(sparse_what, std::string("indices have component type ") + component_type_name(index_type) +
+                          ", not UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  }
+  const size_t index_size = component_size(index_type);
+  const auto count = static_cast<size_t>(sparse.count);
+  // Sparse indices and values are tightly packed whatever their bufferViews' byteStride says (same section).
+  const unsigned char* indices = locate(model, sparse.indices.bufferView, size_t(sparse.indices.byteOffset), count,
+                                        index_size, index_size, sparse_what + " indices");
+  const unsigned char* values = locate(model, sparse.values.bufferView, size_t(sparse.values.byteOffset), count,
+                                       element_size, element_size, sparse_what + " values");
+  for (size_t k = 0; k < count; ++k) {
+    uint32_t target = 0;
+    if (index_size == 1) target = indices[k];
+    else if (index_size == 2) { uint16_t v; std::memcpy(&v, indices + 2 * k, 2); target = v; }
+    else std::memcpy(&target, indices + 4 * k, 4);
+    if (target >= accessor.count) {
+      std::ostringstream msg;
+      msg << "index " << target << " (entry " << k << ") is out of range for " << accessor.count << " elements";
+      fail(sparse_what, msg.str());
+    }
+    store(target, values + k * element_size);
+  }
+}
+
+/// Validates what every accessor read needs and returns "where: accessor N ('name')" for its messages.
+std::string check_accessor(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  if (accessor_index < 0 || static_cast<size_t>(accessor_index) >= model.accessors.size()) {
+    std::ostringstream msg;
+    msg << where << ": accessor " << accessor_index << " is out of range (the file has " << model.accessors.size()
+        << " accessors)";
+    throw SceneError(msg.str());
+  }
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  std::string what = where + ": accessor " + std::to_string(accessor_index);
+  if (!accessor.name.empty()) what += " ('" + accessor.name + "')";
+  if (accessor.bufferView < 0 && accessor.count > kMaxZeroFilledElements) {
+    std::ostringstream msg;
+    msg << "has no bufferView but a count of " << accessor.count << " (at most " << kMaxZeroFilledElements
+        << " zero elements are accepted)";
+    fail(what, msg.str());
+  }
+  return what;
+}
+
+float decode_component(const unsigned char* p, int component_type, bool normalized) {
+  // Normalized integers map to [0, 1] (unsigned, c / (2^n - 1)) or [-1, 1] (signed, max(c / (2^(n-1) - 1), -1)),
+  // the glTF 2.0 specification's rule for normalized accessors, which KHR_mesh_quantization extends to POSITION.
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const auto v = static_cast<int8_t>(*p);
+      return normalized ? std::max(float(v) / 127.f, -1.f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(*p) / 255.f : float(*p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(float(v) / 32767.f, -1.f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? float(v) / 65535.f : float(v);
+    }
+    default: return 0.f;  // unreachable: read_positions refuses other types first
+  }
+}
+
+}  // namespace
+
+std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  if (accessor.type != TINYGLTF_TYPE_VEC3) {
+    fail(what, std::string("POSITION must be VEC3, not ") + type_name(accessor.type));
+  }
+  const int type = accessor.componentType;
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && type != TINYGLTF_COMPONENT_TYPE_BYTE &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+    fail(what, std::string("POSITION components must be FLOAT (or a KHR_mesh_quantization 8- or 16-bit "
+                           "integer), not ") + component_type_name(type));
+  }
+  const size_t size = component_size(type);
+  std::vector<Vec3f> positions(accessor.count);
+  if (type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+    for_each_element(model, accessor, 12, what,
+                     [&](size_t i, const unsigned char* p) { std::memcpy(&positions[i], p, 12); });
+  } else {
+    const bool normalized = accessor.normalized;
+    for_each_element(model, accessor, 3 * size, what, [&](size_t i, const unsigned char* p) {
+      positions[i] = {decode_component(p, type, normalized), decode_component(p + size, type, normalized),
+                      decode_component(p + 2 * size, type, normalized)};
+    });
+  }
+  return positions;
+}
+
+std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  if (accessor.type != TINYGLTF_TYPE_SCALAR) {
+    fail(what, std::string("indices must be SCALAR, not ") + type_name(accessor.type));
+  }
+  const int type = accessor.componentType;
+  if (accessor.normalized) fail(what, "indices must not be normalized");
+  std::vector<uint32_t> indices(accessor.count);
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      for_each_element(model, accessor, 1, what, [&](size_t i, const unsigned char* p) { indices[i] = *p; });
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      for_each_element(model, accessor, 2, what, [&](size_t i, const unsigned char* p) {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        indices[i] = v;
+      });
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      for_each_element(model, accessor, 4, what,
+                       [&](size_t i, const unsigned char* p) { std::memcpy(&indices[i], p, 4); });
+      break;
+    default:
+      fail(what, std::string("indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not ") +
+                     component_type_name(type));
+  }
+  return indices;
+}
+
+}  // namespace dacrt::gltf

@@ -1,0 +1,48 @@
+#pragma once
+// The one batch interface every method implements (after pbrt-v4's WavefrontAggregate): a tracer owns a copy of
+// the scene's geometry in its own layout and traces whole ray streams, closest hit or any hit.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dacrt/dacrt_config.h"
+#include "rays/ray_stream.h"
+#include "scene/triangle_mesh.h"
+#include "trace/trace_stats.h"
+
+namespace dacrt {
+
+/// Which SIMD kernels the DACRT methods use; `automatic` picks the widest the CPU supports.
+enum class KernelIsa { automatic, scalar, avx2, avx512 };
+
+struct TracerOptions {
+  DacrtConfig dacrt;            ///< ignored by `embree`; `afra`/`ours` take their mechanism switches from it
+  int threads = 1;              ///< 1 gives the seed paper's setting: one recursion over the whole stream
+  int chunks_per_thread = 4;    ///< with threads > 1, the stream is cut into threads*chunks_per_thread pieces [D]
+  KernelIsa isa = KernelIsa::automatic;
+};
+
+class Tracer {
+ public:
+  virtual ~Tracer() = default;
+  virtual std::string_view name() const = 0;
+  /// Takes the geometry (validated first: throws SceneError). Its cost is build_ms().
+  virtual void set_scene(const TriangleMesh& mesh) = 0;
+  /// Milliseconds the last set_scene took: Embree's BVH build; for DACRT the per-triangle bounds and vertex copy.
+  virtual double build_ms() const = 0;
+  /// Closest hit of every ray; ties at equal t go to the lower triangle index. Throws RayError on bad rays.
+  virtual TraceStats trace_closest(const RayStream& rays, HitStream& hits) = 0;
+  /// Whether anything blocks each ray's [tmin, tmax] (shadow rays).
+  virtual TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) = 0;
+};
+
+/// Method names: "naive" (brute force, tests only), "afra", "ours", "embree". Throws std::invalid_argument on an
+/// unknown name. For "afra" and "ours" the mechanism switches of options.dacrt are set from the name unless
+/// `keep_mechanisms` is true (ablation runs set them by hand).
+std::unique_ptr<Tracer> make_tracer(std::string_view method, const TracerOptions& options = {},
+                                    bool keep_mechanisms = false);
+std::vector<std::string> tracer_names();
+
+}  // namespace dacrt

@@ -1,0 +1,13 @@
+# One GoogleTest binary; tests/ mirrors engine/ (tests/dacrt/... checks engine/dacrt/...).
+# Files named *_test.cpp are picked up by the glob below.
+file(GLOB_RECURSE DACRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(dacrt_tests ${DACRT_TEST_SOURCES}
+  support/test_scenes.cpp
+)
+target_include_directories(dacrt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dacrt_tests PRIVATE dacrt::engine GTest::gtest GTest::gtest_main)
+# Real scanned scenes live in ../shared/scenes beside the clone; tests that need them skip when it is absent.
+target_compile_definitions(dacrt_tests PRIVATE
+  DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")
+include(GoogleTest)
+gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
