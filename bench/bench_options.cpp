@@ -116,7 +116,9 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       o.scenes.push_back(scene);
     } else if (option == "--sizes") {
       o.sizes.clear();
-      for (const std::string& s : parse_list(option, take_value())) o.sizes.push_back(parse_integer(option, s, 1, 65535));
+      for (const std::string& s : parse_list(option, take_value())) {
+        o.sizes.push_back(parse_integer(option, s, 1, 65535));
+      }
     } else if (option == "--spp") {
       o.spp = parse_integer(option, take_value(), 1, 1 << 16);
     } else if (option == "--kinds") {

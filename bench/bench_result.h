@@ -30,7 +30,9 @@ struct BenchResult {
   double rss_before_mb = 0;
   double peak_rss_mb = 0;
   bool peak_reset = false;         ///< false: clear_refs was refused and peak_rss_mb is the run's peak so far
-  double tracer_bytes_per_ray = 0; ///< (peak - rss_before) / rays: the tracer's own working memory per ray
+  /// (peak - rss_before) / rays: the tracer's own working memory per ray. NaN when the tracer already holds
+  /// scratch for a stream this large from an earlier call, or when the peak could not be reset.
+  double tracer_bytes_per_ray = 0;
   double bytes_per_ray = 0;        ///< tracer_bytes_per_ray + the stream and its hits (40 bytes): all in flight
 
   double mrays_per_s() const { return trace_ms > 0 ? double(rays) / (trace_ms * 1e3) : 0.0; }

@@ -20,6 +20,7 @@ struct BuiltTracer {
   std::string method;
   std::unique_ptr<Tracer> tracer;
   double build_ms = 0;
+  size_t largest_stream = 0;  ///< tracers keep their per-ray scratch between calls, see measure()
 };
 
 /// The hits of the first DACRT method are the reference: DACRT is exact (closest hit, ties to the lower
@@ -36,7 +37,10 @@ std::string reference_method(const std::vector<std::string>& methods) {
 /// allocates during the call (for DACRT: reciprocal directions and ray index arrays). bytes_per_ray adds the
 /// 32-byte ray and 8-byte hit that must exist for the call anyway: the memory per ray in flight. Anything else
 /// alive (the camera stream a secondary stream came from, the reference hits) is in the baseline, not counted.
-BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, HitStream& hits) {
+/// The tracers keep their scratch arrays between calls and only grow them, so the delta is their whole working
+/// memory only when the stream is larger than any they traced before (`grows_scratch`); otherwise both per-ray
+/// figures are NaN (null in JSON) rather than a misleading near-zero.
+BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, bool grows_scratch, HitStream& hits) {
   BenchResult r;
   hits = HitStream{};
   hits.resize(rays.size());
@@ -56,7 +60,7 @@ BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, HitStream
   r.rays = rays.size();
   r.hits = static_cast<uint64_t>(std::count_if(hits.prim.begin(), hits.prim.end(),
                                                [](uint32_t p) { return p != HitStream::kNoHit; }));
-  if (r.peak_reset && r.rays > 0 && r.rss_before_mb >= 0 && r.peak_rss_mb >= 0) {
+  if (grows_scratch && r.peak_reset && r.rays > 0 && r.rss_before_mb >= 0 && r.peak_rss_mb >= 0) {
     r.tracer_bytes_per_ray = std::max(0.0, r.peak_rss_mb - r.rss_before_mb) * 1024.0 * 1024.0 / double(r.rays);
     r.bytes_per_ray = r.tracer_bytes_per_ray + double(rays.bytes()) / double(r.rays) + 8.0;
   } else {
@@ -125,7 +129,8 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
         const RayStream& rays = streams.stream(kind, *primary_tracer);
         HitStream reference_hits, hits;
         for (BuiltTracer& b : tracers) {
-          BenchResult r = measure(*b.tracer, rays, options.repeat, hits);
+          BenchResult r = measure(*b.tracer, rays, options.repeat, rays.size() > b.largest_stream, hits);
+          b.largest_stream = std::max(b.largest_stream, rays.size());
           r.scene = scene.name;
           r.triangles = scene.mesh.triangle_count();
           r.size = size;

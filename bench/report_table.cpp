@@ -101,12 +101,17 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
       });
     }
   }
+  // Throughput of the main methods only; the ablations' columns above already relate their times to ours.
+  std::vector<std::string> rate_methods;
+  for (const std::string& m : methods) {
+    if (!m.starts_with("ours-no-")) rate_methods.push_back(m);
+  }
   std::string mrays_header = "Mrays/s";
-  for (size_t i = 0; i < methods.size(); ++i) mrays_header += (i ? " / " : " ") + methods[i];
-  add_column(mrays_header, [&methods](const Row& row) {
+  for (size_t i = 0; i < rate_methods.size(); ++i) mrays_header += (i ? " / " : " ") + rate_methods[i];
+  add_column(mrays_header, [&rate_methods](const Row& row) {
     std::string cell;
-    for (size_t i = 0; i < methods.size(); ++i) {
-      const BenchResult* r = row.get(methods[i]);
+    for (size_t i = 0; i < rate_methods.size(); ++i) {
+      const BenchResult* r = row.get(rate_methods[i]);
       cell += (i ? " / " : "") + (r ? format("%.2f", r->mrays_per_s()) : std::string("-"));
     }
     return cell;
@@ -147,12 +152,17 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
     const std::string pad(w - text.size(), ' ');
     out << (c.left_aligned ? text + (last ? "" : pad) : pad + text) << (last ? "\n" : "  ");
   };
-  for (size_t i = 0; i < columns.size(); ++i) print_cell(columns[i], widths[i], columns[i].header, i + 1 == columns.size());
+  const auto print_line = [&](auto text_of) {
+    for (size_t i = 0; i < columns.size(); ++i) {
+      print_cell(columns[i], widths[i], text_of(columns[i]), i + 1 == columns.size());
+    }
+  };
+  print_line([](const Column& c) { return c.header; });
   size_t total = 0;
   for (size_t w : widths) total += w + 2;
   out << std::string(total - 2, '-') << "\n";
   for (size_t r = 0; r < rows.size(); ++r) {
-    for (size_t i = 0; i < columns.size(); ++i) print_cell(columns[i], widths[i], columns[i].cells[r], i + 1 == columns.size());
+    print_line([r](const Column& c) { return c.cells[r]; });
   }
 }
 
@@ -164,7 +174,9 @@ void print_summary(const std::vector<BenchResult>& results, const std::vector<st
     const BenchResult *a = row.get("afra"), *o = row.get("ours");
     if (!a || !o || o->trace_ms <= 0) continue;
     speedups.push_back(a->trace_ms / o->trace_ms);
-    if (a->stats.ray_box_tests > 0) box_ratios.push_back(double(o->stats.ray_box_tests) / double(a->stats.ray_box_tests));
+    if (a->stats.ray_box_tests > 0) {
+      box_ratios.push_back(double(o->stats.ray_box_tests) / double(a->stats.ray_box_tests));
+    }
   }
   if (speedups.empty()) {
     out << "summary: no row has both afra and ours, so there is no ours/afra speed-up\n";

@@ -19,9 +19,11 @@ struct EmbreeOptions {
   /// RTC_SCENE_FLAG_ROBUST: watertight-leaning traversal, slower. Off by default because the reference numbers
   /// should be what an Embree user gets out of the box.
   bool robust = false;
-  /// Rays handed to one rtcIntersect1M / rtcOccluded1M call; also the unit of parallel work. 256 measured fastest
-  /// single-threaded on a 70K-triangle mesh with 1M random rays (64..1024 were within a few percent) [D].
-  int chunk_rays = 256;
+  /// Rays handed to one rtcIntersect1M / rtcOccluded1M call, converted from our SoA into one reused buffer; also
+  /// the unit of parallel work. [D] Measured single-threaded on bunny.glb (69,630 triangles) with 1M random rays:
+  /// closest hit is flat from 256 to 4096 rays (within 3%), 64 costs 6% and 16 costs 15%; any hit still gains
+  /// 3% from 256 to 512. 512 keeps 8 tasks in a 64x64 tile.
+  int chunk_rays = 512;
   /// Appended to the device configuration after "threads=N" (e.g. "isa=avx2" to pin Embree's kernels in a
   /// benchmark). Empty by default.
   std::string device_config;
