@@ -8,6 +8,7 @@ add_library(dacrt_dacrt STATIC
   ray_sampler.cpp
   triangle_binning.cpp
   triangle_soup.cpp
+  ray_partition.cpp
   kernels/kernel_dispatch.cpp
   kernels/kernels_scalar.cpp
 )

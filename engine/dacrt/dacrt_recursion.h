@@ -11,12 +11,12 @@
 
 namespace dacrt {
 
-/// Traces ray_ids[0, ray_count) (already filtered against, or passed down to, this node) against
-/// tri_ids[0, tri_count), whose exact bounds are `box`.
-void trace_node(TraversalContext& ctx, uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
+/// Traces ray records [ray_begin, ray_begin + ray_count) (already filtered against, or passed down to, this
+/// node) against tri_ids[0, tri_count), whose exact bounds are `box`.
+void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
                 const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
 
-/// The whole recursion for one chunk: filters the rays against the scene box, then trace_node at the root.
-void trace_chunk(TraversalContext& ctx, uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids);
+/// The whole recursion for one chunk of records: filters them against the scene box, then trace_node.
+void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids);
 
 }  // namespace dacrt

@@ -36,49 +36,55 @@ void DacrtTracer::set_scene(const TriangleMesh& mesh) {
   build_ms_ = ms_since(start);
 }
 
-TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) { return trace(rays, hits, false); }
-
-TraceStats DacrtTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
-  TraceStats stats = trace(rays, occlusion_hits_, true);
-  occluded.resize(rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) occluded[i] = occlusion_hits_.prim[i] != HitStream::kNoHit;
+TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) {
+  const auto start = Clock::now();
+  TraceStats stats = trace(rays, false);
+  prepared_.write_hits(hits, options_.threads);
+  stats.trace_ms = ms_since(start);
   return stats;
 }
 
-TraceStats DacrtTracer::trace(const RayStream& rays, HitStream& hits, bool any_hit) {
+TraceStats DacrtTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
+  const auto start = Clock::now();
+  TraceStats stats = trace(rays, true);
+  prepared_.write_occlusion(occluded, options_.threads);
+  stats.trace_ms = ms_since(start);
+  return stats;
+}
+
+TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   const auto start = Clock::now();
   TraceStats stats;
   stats.rays = rays.size();
-  prepared_.prepare(rays, hits, options_.threads);
+  prepared_.prepare(rays, options_.threads);
   const size_t n = rays.size();
-  if (n == 0 || soup_.size() == 0) {
-    stats.setup_ms = stats.trace_ms = ms_since(start);
+  if (n == 0 || soup_.hittable.empty()) {
+    stats.setup_ms = ms_since(start);
     return stats;
   }
-  ray_ids_.resize(n);
-  std::iota(ray_ids_.begin(), ray_ids_.end(), 0u);
-  ray_scratch_.resize(n);
   const float scene_scale = std::max(max_abs_component(soup_.scene_bounds.lo), max_abs_component(soup_.scene_bounds.hi));
   const float absolute_padding = kAbsoluteBoxPaddingScale * (scene_scale + prepared_.max_abs_origin());
   stats.setup_ms = ms_since(start);
 
   // One thread: one recursion over the whole stream (the seed paper's setting). More: the stream is cut into
   // contiguous chunks (coherent pieces of a camera stream), each an independent recursion with its own triangle
-  // index array; the chunks share no ray, so they share no write.
+  // index array; the chunks share no ray record, so they share no write. Chunk bounds are multiples of 64 so
+  // that each chunk owns whole words of the bit mask.
   const int threads = options_.threads;
-  const size_t chunks = threads == 1 ? 1 : std::min(n, size_t(threads) * size_t(options_.chunks_per_thread));
+  const size_t chunks = threads == 1 ? 1 : std::max<size_t>(1, std::min(n / 64, size_t(threads) * size_t(options_.chunks_per_thread)));
+  inside_bits_.resize(n / 64 + chunks + 1);
   const auto traverse_start = Clock::now();
   std::mutex stats_mutex;
   tbb::enumerable_thread_specific<std::vector<uint32_t>> tri_ids_per_thread;
   auto run_chunk = [&](size_t chunk) {
-    const size_t begin = n * chunk / chunks, end = n * (chunk + 1) / chunks;
+    const size_t begin = chunk == 0 ? 0 : (n * chunk / chunks) / 64 * 64;
+    const size_t end = chunk + 1 == chunks ? n : (n * (chunk + 1) / chunks) / 64 * 64;
     std::vector<uint32_t>& tri_ids = tri_ids_per_thread.local();
-    tri_ids.resize(soup_.size());
-    std::iota(tri_ids.begin(), tri_ids.end(), 0u);
+    tri_ids = soup_.hittable;
     auto ctx = std::make_unique<TraversalContext>(TraversalContext{kernels_, options_.dacrt, soup_,
-                                                                   prepared_.arrays(), ray_scratch_.data() + begin,
+                                                                   prepared_.arrays(), inside_bits_.data() + begin / 64,
                                                                    absolute_padding, any_hit, {}, {}});
-    trace_chunk(*ctx, ray_ids_.data() + begin, end - begin, tri_ids.data());
+    trace_chunk(*ctx, begin, end - begin, tri_ids.data());
     std::lock_guard lock(stats_mutex);
     stats.merge_counters(ctx->stats);
   };
@@ -92,7 +98,6 @@ TraceStats DacrtTracer::trace(const RayStream& rays, HitStream& hits, bool any_h
   }
   stats.rays = n;
   stats.traverse_ms = ms_since(traverse_start);
-  stats.trace_ms = ms_since(start);
   return stats;
 }
 

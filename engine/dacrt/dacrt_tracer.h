@@ -27,7 +27,8 @@ class DacrtTracer final : public Tracer {
   const KernelTable& kernels() const { return kernels_; }
 
  private:
-  TraceStats trace(const RayStream& rays, HitStream& hits, bool any_hit);
+  /// Prepares the records and runs the recursion; the caller writes the results back.
+  TraceStats trace(const RayStream& rays, bool any_hit);
 
   std::string name_;
   TracerOptions options_;
@@ -35,8 +36,7 @@ class DacrtTracer final : public Tracer {
   TriangleSoup soup_;
   double build_ms_ = 0;
   PreparedRays prepared_;
-  std::vector<uint32_t> ray_ids_, ray_scratch_;
-  HitStream occlusion_hits_;
+  std::vector<uint64_t> inside_bits_;
 };
 
 }  // namespace dacrt

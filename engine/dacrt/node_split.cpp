@@ -24,13 +24,14 @@ uint64_t node_key(size_t ray_count, size_t tri_count, const BBox3f& box, uint32_
          (uint64_t(bits[0]) << 32 | bits[1]) ^ (uint64_t(bits[2]) << 16);
 }
 
-float direction_on_axis(const RayArrays& rays, uint32_t ray, int axis) {
-  return axis == 0 ? rays.dx[ray] : (axis == 1 ? rays.dy[ray] : rays.dz[ray]);
+/// The sign of the direction on `axis`, from the reciprocal (same sign; +-0 became +-FLT_MAX).
+float direction_on_axis(const RayArrays& rays, size_t record, int axis) {
+  return axis == 0 ? rays.ix[record] : (axis == 1 ? rays.iy[record] : rays.iz[record]);
 }
 
 }  // namespace
 
-NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids,
+NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids,
                      size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth) {
   const DacrtConfig& config = ctx.config;
   NodeSplit split;
@@ -46,7 +47,7 @@ NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_
     ++ctx.stats.median_fallbacks;
     split.left = {bounds.left_box, bounds.left_centroids, bounds.left_count, true};
     split.right = {bounds.right_box, bounds.right_centroids, tri_count - bounds.left_count, true};
-    split.left_first = first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_ids[0], axis));
+    split.left_first = first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_begin, axis));
     return split;
   }
 
@@ -55,7 +56,7 @@ NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_
   CandidateCounts counts[kMaxBins];
   int sample_count = 0;
   if (sampled) {
-    sample_rays(ctx.rays, ray_ids, ray_count, config.sample_count, config.sampling,
+    sample_rays(ctx.rays, ray_begin, ray_count, config.sample_count, config.sampling,
                 node_key(ray_count, tri_count, box, depth), ctx.samples);
     sample_count = ctx.samples.count;
     FilterBox left[kMaxBins], right[kMaxBins];
@@ -78,7 +79,7 @@ NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_
                     : cheapest_sah_split(candidates, area, config);
   split.left_first = (config.sampled_traversal_order && sampled)  // mechanism 2
                          ? sampled_order_visits_left_first(counts[j])
-                         : first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_ids[0], binning.axis));
+                         : first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_begin, binning.axis));
   if (config.skip_filtering && sampled) {  // mechanism 3
     const float alpha_left = float(counts[j].hits_left) / float(sample_count);
     const float alpha_right = float(counts[j].hits_right) / float(sample_count);

@@ -25,7 +25,7 @@ struct NodeSplit {
 
 /// Chooses the split of the node's triangles tri_ids[0, tri_count), partitions them in place and decides the
 /// order and the filtering of the two children.
-NodeSplit split_node(TraversalContext& ctx, const uint32_t* ray_ids, size_t ray_count, uint32_t* tri_ids,
+NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids,
                      size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
 
 }  // namespace dacrt

@@ -1,7 +1,9 @@
 #pragma once
-// The per-call preparation of a ray stream shared by the DACRT tracers and the brute-force oracle: validation,
-// hits reset to "none up to tmax", and zero-fixed reciprocal directions (DACRT-NOTES §6.2 step 3).
+// The per-call working copy of a ray stream shared by the DACRT tracers and the brute-force oracle: validation,
+// the 40-byte records of RayArrays (zero-fixed reciprocals, DACRT-NOTES §6.2 step 3; thit = tmax; no hit), and
+// writing the results back to the caller's order at the end.
 
+#include <cstdint>
 #include <vector>
 
 #include "dacrt/kernels/kernel_table.h"
@@ -11,15 +13,24 @@ namespace dacrt {
 
 class PreparedRays {
  public:
-  /// Validates `rays` (throws RayError), resets `hits` and computes the reciprocals, on `threads` threads.
-  void prepare(const RayStream& rays, HitStream& hits, int threads);
+  /// Validates `rays` (throws RayError) and fills the records in stream order, on `threads` threads.
+  void prepare(const RayStream& rays, int threads);
   const RayArrays& arrays() const { return arrays_; }
+  size_t size() const { return size_; }
   /// The largest |coordinate| of any origin: with the scene's, it bounds |p - o| in the triangle test.
   float max_abs_origin() const { return max_abs_origin_; }
+  /// Writes each record's thit and prim to its ray's slot in `hits` (the records may have been reordered).
+  void write_hits(HitStream& hits, int threads) const;
+  /// Writes 1 for each ray whose record found any hit (trace_any).
+  void write_occlusion(OcclusionStream& occluded, int threads) const;
+  /// Releases the records (the tracer keeps them between calls otherwise, to avoid reallocating).
+  void release();
 
  private:
-  std::vector<float> ix_, iy_, iz_;
+  std::vector<float> ox_, oy_, oz_, ix_, iy_, iz_, tmin_, thit_;
+  std::vector<uint32_t> prim_, ray_;
   RayArrays arrays_{};
+  size_t size_ = 0;
   float max_abs_origin_ = 0.f;
 };
 
@@ -27,4 +38,10 @@ class PreparedRays {
 /// then computes (b - o) * huge, which is finite or +-inf but never 0 * inf = NaN (Embree's rcp_safe idea).
 float safe_reciprocal(float d);
 
+/// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).
+template <class Body>
+void for_blocks(size_t n, int threads, const Body& body);
+
 }  // namespace dacrt
+
+#include "dacrt/prepared_rays_impl.h"

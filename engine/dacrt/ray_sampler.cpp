@@ -14,8 +14,8 @@ uint64_t mix64(uint64_t x) {  // splitmix64 finaliser
 
 }  // namespace
 
-void sample_rays(const RayArrays& rays, const uint32_t* ray_ids, size_t ray_count, int sample_count,
-                 RaySampling method, uint64_t node_key, SampleRays& out) {
+void sample_rays(const RayArrays& rays, size_t begin, size_t ray_count, int sample_count, RaySampling method,
+                 uint64_t node_key, SampleRays& out) {
   const int n = static_cast<int>(std::min<size_t>(ray_count, size_t(sample_count)));
   uint64_t state = mix64(node_key);
   const double stride = double(ray_count) / double(n);
@@ -27,7 +27,7 @@ void sample_rays(const RayArrays& rays, const uint32_t* ray_ids, size_t ray_coun
       case RaySampling::random: state = mix64(state); pick = size_t(state % ray_count); break;
       case RaySampling::first: pick = size_t(s); break;
     }
-    const uint32_t id = ray_ids[pick];
+    const size_t id = begin + pick;
     out.ox[s] = rays.ox[id]; out.oy[s] = rays.oy[id]; out.oz[s] = rays.oz[id];
     out.ix[s] = rays.ix[id]; out.iy[s] = rays.iy[id]; out.iz[s] = rays.iz[id];
     out.tmin[s] = rays.tmin[id]; out.thit[s] = rays.thit[id];

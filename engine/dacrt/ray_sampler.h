@@ -10,8 +10,9 @@
 
 namespace dacrt {
 
-/// Copies min(sample_count, ray_count) rays of ray_ids into `out` by `method`; `node_key` seeds the choice.
-void sample_rays(const RayArrays& rays, const uint32_t* ray_ids, size_t ray_count, int sample_count,
-                 RaySampling method, uint64_t node_key, SampleRays& out);
+/// Copies min(sample_count, ray_count) of records [begin, begin + ray_count) into `out` by `method`;
+/// `node_key` seeds the choice.
+void sample_rays(const RayArrays& rays, size_t begin, size_t ray_count, int sample_count, RaySampling method,
+                 uint64_t node_key, SampleRays& out);
 
 }  // namespace dacrt

@@ -16,7 +16,7 @@ struct TraversalContext {
   const DacrtConfig& config;
   const TriangleSoup& soup;
   RayArrays rays;
-  uint32_t* ray_scratch;     ///< as many entries as the chunk has rays: the filter's stable partition buffer
+  uint64_t* inside_bits;     ///< one bit per ray of the chunk: classify_rays' output, partition_rays' input
   float absolute_padding;    ///< conservative_box.h: scale of the watertight test's tolerance
   bool any_hit;
   TraceStats stats;

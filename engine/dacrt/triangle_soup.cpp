@@ -2,6 +2,12 @@
 
 namespace dacrt {
 
+bool is_degenerate_triangle(const Vec3f& a, const Vec3f& b, const Vec3f& c) {
+  const double ux = double(b.x) - a.x, uy = double(b.y) - a.y, uz = double(b.z) - a.z;
+  const double vx = double(c.x) - a.x, vy = double(c.y) - a.y, vz = double(c.z) - a.z;
+  return uy * vz - uz * vy == 0.0 && uz * vx - ux * vz == 0.0 && ux * vy - uy * vx == 0.0;
+}
+
 TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh) {
   TriangleSoup soup;
   const size_t n = mesh.triangle_count();
@@ -19,6 +25,8 @@ TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh) {
     }
     soup.bounds[i] = box;
     soup.centroids[i] = box.center();
+    if (is_degenerate_triangle(mesh.vertex(i, 0), mesh.vertex(i, 1), mesh.vertex(i, 2))) continue;
+    soup.hittable.push_back(static_cast<uint32_t>(i));
     soup.scene_bounds.extend(box);
     soup.centroid_bounds.extend(soup.centroids[i]);
   }

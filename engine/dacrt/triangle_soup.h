@@ -15,11 +15,21 @@ struct TriangleSoup {
   std::vector<float> vertices;   ///< 9 per triangle: v0, v1, v2
   std::vector<BBox3f> bounds;    ///< exact bounds of each triangle
   std::vector<Vec3f> centroids;  ///< centre of each triangle's bounds
-  BBox3f scene_bounds;
-  BBox3f centroid_bounds;
+  /// The triangles that can be hit, in index order. A degenerate triangle (zero area: its exact edge cross
+  /// product is 0) is left out: the watertight test alone can still accept one after its shear rounds, and a
+  /// triangle with no area has no surface to hit.
+  std::vector<uint32_t> hittable;
+  BBox3f scene_bounds;     ///< of the hittable triangles
+  BBox3f centroid_bounds;  ///< of the hittable triangles
 
   size_t size() const { return bounds.size(); }
   static TriangleSoup from_mesh(const TriangleMesh& mesh);
 };
+
+/// Exact: the edge differences of floats and their products are exact in double, so the cross product is 0
+/// exactly when the three vertices are collinear (or two coincide).
+bool is_degenerate_triangle(const Vec3f& a, const Vec3f& b, const Vec3f& c);
+
+
 
 }  // namespace dacrt

@@ -36,9 +36,9 @@ std::string device_config(const TracerOptions& options, const EmbreeOptions& emb
   if (embree.chunk_rays < 1) {
     throw std::invalid_argument("embree: chunk_rays must be at least 1, got " + std::to_string(embree.chunk_rays));
   }
-  std::string config = "threads=" + std::to_string(options.threads);
-  if (!embree.device_config.empty()) config += "," + embree.device_config;
-  return config;
+  // No "threads=N": Embree turns it into a process-wide tbb::global_control that would also cap DACRT's
+  // arenas. The build runs inside a task_arena of `threads` instead (set_scene), which bounds it just as well.
+  return embree.device_config;
 }
 
 // Our segment [tmin, tmax] maps onto Embree's [tnear, tfar]; mask all ones because the geometry keeps Embree's
@@ -79,6 +79,7 @@ struct EmbreeTracer::Impl {
   void for_each_chunk(size_t n, const TraceChunk& trace_chunk) {
     const size_t chunk = static_cast<size_t>(embree.chunk_rays);
     const size_t chunk_count = (n + chunk - 1) / chunk;
+    if (chunk_count == 0) return;
     auto run = [&](size_t first, size_t last) {
       std::vector<Record> buffer(chunk);
       for (size_t c = first; c < last; ++c) trace_chunk(buffer.data(), c * chunk, std::min(n, (c + 1) * chunk));
@@ -102,7 +103,7 @@ struct EmbreeTracer::Impl {
   EmbreeOptions embree;
   EmbreeDevice device;  // declared before scene, so the scene is released first
   SceneHandle scene;
-  std::optional<tbb::task_arena> arena;  // only with threads > 1; a one-thread arena would still hop threads
+  std::optional<tbb::task_arena> arena;  // only with threads > 1; one thread runs the chunks on the caller
 };
 
 EmbreeTracer::EmbreeTracer(const TracerOptions& options, const EmbreeOptions& embree)
@@ -114,15 +115,16 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
   const auto start = Clock::now();
   validate_mesh(mesh, "embree scene");
   EmbreeDevice& device = impl_->device;
-  SceneHandle scene(require(rtcNewScene(device.get()), device, "rtcNewScene"));
+  SceneHandle scene(rtcNewScene(device.get()));  // owned before any check can throw
+  require(scene.get(), device, "rtcNewScene");
   rtcSetSceneFlags(scene.get(), impl_->embree.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   rtcSetSceneBuildQuality(scene.get(), RTC_BUILD_QUALITY_MEDIUM);
 
   // An empty mesh is a valid scene that nothing hits: commit it without geometry rather than hand Embree empty
   // buffers.
   if (mesh.triangle_count() > 0) {
-    GeometryHandle geometry(require(rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE), device,
-                                    "rtcNewGeometry"));
+    GeometryHandle geometry(rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
+    require(geometry.get(), device, "rtcNewGeometry");
     rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_MEDIUM);
     // rtcSetNewGeometryBuffer over-allocates vertex buffers so Embree's 16-byte loads of the last float3 stay in
     // bounds (Embree 3 API docs, rtcSetNewGeometryBuffer); a shared buffer would need that padding by hand.
@@ -139,7 +141,7 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
     rtcAttachGeometry(scene.get(), geometry.get());  // the scene takes its own reference; ours goes with `geometry`
     device.throw_if_error("attaching the triangle geometry");
   }
-  rtcCommitScene(scene.get());
+  tbb::task_arena(impl_->threads).execute([&] { rtcCommitScene(scene.get()); });
   device.throw_if_error("rtcCommitScene");
 
   impl_->scene = std::move(scene);

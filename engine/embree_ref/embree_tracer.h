@@ -4,8 +4,9 @@
 // place that sees embree3/rtcore.h; this header keeps Embree's handles behind a pimpl so nothing else needs them.
 //
 // Semantics differ from the DACRT tracers in two measure-zero ways, which is why cross-checks count mismatches:
-// Embree accepts hits with tnear < t <= tfar (a hit exactly at tmin is dropped), and at equal t it returns
-// whichever triangle its traversal met first, not the lower index.
+// Embree's default kernels accept hits with tnear < t <= tfar (a hit exactly at tmin is dropped; with
+// EmbreeOptions::robust the start is inclusive too, as ours), and at equal t Embree may return either triangle,
+// not necessarily the lower index.
 
 #include <memory>
 #include <string>
@@ -16,15 +17,15 @@
 namespace dacrt {
 
 struct EmbreeOptions {
-  /// RTC_SCENE_FLAG_ROBUST: watertight-leaning traversal, slower. Off by default because the reference numbers
-  /// should be what an Embree user gets out of the box.
+  /// RTC_SCENE_FLAG_ROBUST: Embree's robust traversal and triangle test, slower; it also counts hits at t == tmin.
+  /// Off by default because the reference numbers should be what an Embree user gets out of the box.
   bool robust = false;
   /// Rays handed to one rtcIntersect1M / rtcOccluded1M call, converted from our SoA into one reused buffer; also
   /// the unit of parallel work. [D] Measured single-threaded on bunny.glb (69,630 triangles) with 1M random rays:
   /// closest hit is flat from 256 to 4096 rays (within 3%), 64 costs 6% and 16 costs 15%; any hit still gains
   /// 3% from 256 to 512. 512 keeps 8 tasks in a 64x64 tile.
   int chunk_rays = 512;
-  /// Appended to the device configuration after "threads=N" (e.g. "isa=avx2" to pin Embree's kernels in a
+  /// The device configuration string (e.g. "isa=avx2" to pin Embree's kernels in a
   /// benchmark). Empty by default.
   std::string device_config;
 };
@@ -34,8 +35,8 @@ class EmbreeTracer final : public Tracer {
   /// Creates the Embree device, limited to options.threads threads. Throws std::invalid_argument for
   /// options.threads < 1 or embree.chunk_rays < 1, std::runtime_error when Embree refuses the device.
   ///
-  /// Embree's "threads=N" becomes a process-wide tbb::global_control (the largest N over all live Embree devices):
-  /// while this tracer lives, every TBB parallel loop in the process, DACRT's included, runs on at most N threads.
+  /// The thread limit is a task_arena around the BVH build and the traversal, not Embree's "threads=N", which
+  /// would become a process-wide tbb::global_control and silently cap every other TBB loop (DACRT's included).
   explicit EmbreeTracer(const TracerOptions& options, const EmbreeOptions& embree = {});
   ~EmbreeTracer() override;
   EmbreeTracer(const EmbreeTracer&) = delete;

@@ -91,30 +91,53 @@ const unsigned char* locate(const tinygltf::Model& model, int view_index, size_t
   return model.buffers[static_cast<size_t>(view.buffer)].data.data() + view.byteOffset + offset;
 }
 
-/// Calls store(element_index, bytes) for every element the accessor defines: the dense elements from its
-/// bufferView (none when it has no bufferView: the caller's zero-initialised output stands), then the sparse
-/// substitutions, which override them (glTF 2.0 specification, "Sparse Accessors").
-template <typename Store>
-void for_each_element(const tinygltf::Model& model, const tinygltf::Accessor& accessor, size_t element_size,
-                      const std::string& what, Store&& store) {
+/// Where an accessor's bytes are, with every range already checked: the dense elements (none when the accessor
+/// has no bufferView) and the sparse substitutions.
+struct AccessorLayout {
+  const unsigned char* dense = nullptr;
+  size_t dense_count = 0, stride = 0, element_size = 0;
+  const unsigned char* sparse_indices = nullptr;
+  const unsigned char* sparse_values = nullptr;
+  size_t sparse_count = 0, sparse_index_size = 0;
+};
+
+/// The element that sparse entry k replaces.
+uint32_t sparse_index(const AccessorLayout& layout, size_t k) {
+  const unsigned char* p = layout.sparse_indices + k * layout.sparse_index_size;
+  if (layout.sparse_index_size == 1) return *p;
+  if (layout.sparse_index_size == 2) {
+    uint16_t v;
+    std::memcpy(&v, p, 2);
+    return v;
+  }
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+/// Checks every byte range the accessor reads, before anything is allocated for its elements.
+AccessorLayout layout_of(const tinygltf::Model& model, const tinygltf::Accessor& accessor, size_t element_size,
+                         const std::string& what) {
+  AccessorLayout layout;
+  layout.element_size = element_size;
   if (accessor.bufferView >= 0) {
     const auto& views = model.bufferViews;
-    size_t stride = element_size;
+    layout.stride = element_size;
     if (static_cast<size_t>(accessor.bufferView) < views.size() &&
         views[static_cast<size_t>(accessor.bufferView)].byteStride != 0) {
-      stride = views[static_cast<size_t>(accessor.bufferView)].byteStride;
-      if (stride < element_size) {
+      layout.stride = views[static_cast<size_t>(accessor.bufferView)].byteStride;
+      if (layout.stride < element_size) {
         std::ostringstream msg;
-        msg << "byteStride " << stride << " of bufferView " << accessor.bufferView << " is smaller than the "
-            << element_size << "-byte element";
+        msg << "byteStride " << layout.stride << " of bufferView " << accessor.bufferView
+            << " is smaller than the " << element_size << "-byte element";
         fail(what, msg.str());
       }
     }
-    const unsigned char* first =
-        locate(model, accessor.bufferView, accessor.byteOffset, accessor.count, element_size, stride, what);
-    for (size_t i = 0; i < accessor.count; ++i) store(i, first + i * stride);
+    layout.dense =
+        locate(model, accessor.bufferView, accessor.byteOffset, accessor.count, element_size, layout.stride, what);
+    layout.dense_count = accessor.count;
   }
-  if (!accessor.sparse.isSparse) return;
+  if (!accessor.sparse.isSparse) return layout;
 
   const auto& sparse = accessor.sparse;
   const std::string sparse_what = what + ", sparse";
@@ -130,24 +153,33 @@ void for_each_element(const tinygltf::Model& model, const tinygltf::Accessor& ac
     fail(sparse_what, std::string("indices have component type ") + component_type_name(index_type) +
                           ", not UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
   }
-  const size_t index_size = component_size(index_type);
-  const auto count = static_cast<size_t>(sparse.count);
+  layout.sparse_index_size = component_size(index_type);
+  layout.sparse_count = static_cast<size_t>(sparse.count);
   // Sparse indices and values are tightly packed whatever their bufferViews' byteStride says (same section).
-  const unsigned char* indices = locate(model, sparse.indices.bufferView, size_t(sparse.indices.byteOffset), count,
-                                        index_size, index_size, sparse_what + " indices");
-  const unsigned char* values = locate(model, sparse.values.bufferView, size_t(sparse.values.byteOffset), count,
-                                       element_size, element_size, sparse_what + " values");
-  for (size_t k = 0; k < count; ++k) {
-    uint32_t target = 0;
-    if (index_size == 1) target = indices[k];
-    else if (index_size == 2) { uint16_t v; std::memcpy(&v, indices + 2 * k, 2); target = v; }
-    else std::memcpy(&target, indices + 4 * k, 4);
+  layout.sparse_indices = locate(model, sparse.indices.bufferView, size_t(sparse.indices.byteOffset),
+                                 layout.sparse_count, layout.sparse_index_size, layout.sparse_index_size,
+                                 sparse_what + " indices");
+  layout.sparse_values = locate(model, sparse.values.bufferView, size_t(sparse.values.byteOffset),
+                                layout.sparse_count, element_size, element_size, sparse_what + " values");
+  for (size_t k = 0; k < layout.sparse_count; ++k) {
+    const uint32_t target = sparse_index(layout, k);
     if (target >= accessor.count) {
       std::ostringstream msg;
       msg << "index " << target << " (entry " << k << ") is out of range for " << accessor.count << " elements";
       fail(sparse_what, msg.str());
     }
-    store(target, values + k * element_size);
+  }
+  return layout;
+}
+
+/// Calls store(element_index, bytes) for every element the accessor defines: the dense elements (none without
+/// a bufferView: the caller's zero-initialised output stands), then the sparse substitutions, which override
+/// them (glTF 2.0 specification, "Sparse Accessors").
+template <typename Store>
+void for_each_element(const AccessorLayout& layout, Store&& store) {
+  for (size_t i = 0; i < layout.dense_count; ++i) store(i, layout.dense + i * layout.stride);
+  for (size_t k = 0; k < layout.sparse_count; ++k) {
+    store(sparse_index(layout, k), layout.sparse_values + k * layout.element_size);
   }
 }
 
@@ -211,13 +243,13 @@ std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_ind
                            "integer), not ") + component_type_name(type));
   }
   const size_t size = component_size(type);
+  const AccessorLayout layout = layout_of(model, accessor, 3 * size, what);
   std::vector<Vec3f> positions(accessor.count);
   if (type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-    for_each_element(model, accessor, 12, what,
-                     [&](size_t i, const unsigned char* p) { std::memcpy(&positions[i], p, 12); });
+    for_each_element(layout, [&](size_t i, const unsigned char* p) { std::memcpy(&positions[i], p, 12); });
   } else {
     const bool normalized = accessor.normalized;
-    for_each_element(model, accessor, 3 * size, what, [&](size_t i, const unsigned char* p) {
+    for_each_element(layout, [&](size_t i, const unsigned char* p) {
       positions[i] = {decode_component(p, type, normalized), decode_component(p + size, type, normalized),
                       decode_component(p + 2 * size, type, normalized)};
     });
@@ -233,25 +265,27 @@ std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor_in
   }
   const int type = accessor.componentType;
   if (accessor.normalized) fail(what, "indices must not be normalized");
+  if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+    fail(what, std::string("indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not ") +
+                   component_type_name(type));
+  }
+  const AccessorLayout layout = layout_of(model, accessor, component_size(type), what);
   std::vector<uint32_t> indices(accessor.count);
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      for_each_element(model, accessor, 1, what, [&](size_t i, const unsigned char* p) { indices[i] = *p; });
+      for_each_element(layout, [&](size_t i, const unsigned char* p) { indices[i] = *p; });
       break;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-      for_each_element(model, accessor, 2, what, [&](size_t i, const unsigned char* p) {
+      for_each_element(layout, [&](size_t i, const unsigned char* p) {
         uint16_t v;
         std::memcpy(&v, p, 2);
         indices[i] = v;
       });
       break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-      for_each_element(model, accessor, 4, what,
-                       [&](size_t i, const unsigned char* p) { std::memcpy(&indices[i], p, 4); });
+    default:  // UNSIGNED_INT, checked above
+      for_each_element(layout, [&](size_t i, const unsigned char* p) { std::memcpy(&indices[i], p, 4); });
       break;
-    default:
-      fail(what, std::string("indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not ") +
-                     component_type_name(type));
   }
   return indices;
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include <tiny_gltf.h>
@@ -216,20 +217,47 @@ class GeometryBuilder {
   TriangleMesh take() { return std::move(mesh_); }
 
  private:
+  /// Where a POSITION accessor's vertices start in the LocalMesh being built, and how many there are.
+  struct VertexRange {
+    uint32_t base;
+    size_t count;
+  };
+
   const LocalMesh& local_mesh(size_t mesh_index) {
     if (!cache_[mesh_index]) {
       LocalMesh local;
+      // Primitives of one mesh often share one POSITION accessor (one vertex buffer, several index ranges):
+      // it is read once.
+      std::unordered_map<int, VertexRange> ranges;
       const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
       for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-        add_primitive(local, mesh.primitives[p],
+        add_primitive(local, ranges, mesh.primitives[p],
                       source_ + ": " + named("mesh", mesh_index, mesh.name) + " primitive " + std::to_string(p));
       }
+      keep_used_vertices(local);
       cache_[mesh_index] = std::move(local);
     }
     return *cache_[mesh_index];
   }
 
-  void add_primitive(LocalMesh& local, const tinygltf::Primitive& primitive, const std::string& what) {
+  /// Drops the vertices no triangle uses (those of skipped primitives, or the unused part of a shared
+  /// accessor), so that instancing copies only what can be hit; vertices get renumbered in order of first use.
+  static void keep_used_vertices(LocalMesh& local) {
+    constexpr uint32_t kUnused = std::numeric_limits<uint32_t>::max();
+    std::vector<uint32_t> remap(local.positions.size(), kUnused);
+    std::vector<Vec3f> used;
+    for (uint32_t& index : local.indices) {
+      if (remap[index] == kUnused) {
+        remap[index] = static_cast<uint32_t>(used.size());
+        used.push_back(local.positions[index]);
+      }
+      index = remap[index];
+    }
+    local.positions = std::move(used);
+  }
+
+  void add_primitive(LocalMesh& local, std::unordered_map<int, VertexRange>& ranges,
+                     const tinygltf::Primitive& primitive, const std::string& what) {
     const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;  // absent mode means 4
     if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
         mode == TINYGLTF_MODE_LINE_STRIP) {
@@ -241,31 +269,43 @@ class GeometryBuilder {
     const auto position = primitive.attributes.find("POSITION");
     // Without positions there is nothing to draw, and the specification asks clients to skip such primitives.
     if (position == primitive.attributes.end()) return;
-    const std::vector<Vec3f> positions = gltf::read_positions(model_, position->second, what + ", POSITION");
+    auto [range, inserted] = ranges.try_emplace(position->second, VertexRange{0, 0});
+    if (inserted) {
+      const std::vector<Vec3f> positions = gltf::read_positions(model_, position->second, what + ", POSITION");
+      if (local.positions.size() + positions.size() >= std::numeric_limits<uint32_t>::max()) {
+        throw SceneError(what + ": the mesh has more vertices than 32-bit indices can address");
+      }
+      range->second = {static_cast<uint32_t>(local.positions.size()), positions.size()};
+      local.positions.insert(local.positions.end(), positions.begin(), positions.end());
+    }
+    const VertexRange vertices = range->second;
 
     std::vector<uint32_t> indices;
     if (primitive.indices >= 0) {
       indices = gltf::read_indices(model_, primitive.indices, what + ", indices");
-      for (size_t i = 0; i < indices.size(); ++i) {
-        if (indices[i] >= positions.size()) {
-          std::ostringstream msg;
-          msg << what << ": index " << indices[i] << " (element " << i << " of accessor " << primitive.indices
-              << ") is out of range for " << positions.size() << " vertices";
-          throw SceneError(msg.str());
-        }
-      }
     } else {
-      indices.resize(positions.size());
+      indices.resize(vertices.count);
       for (size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<uint32_t>(i);
     }
-    if (local.positions.size() + positions.size() >= std::numeric_limits<uint32_t>::max()) {
-      throw SceneError(what + ": the mesh has more vertices than 32-bit indices can address");
+    // Every vertex the primitive uses must exist and be finite; unused ones may hold anything.
+    for (size_t i = 0; i < indices.size(); ++i) {
+      if (indices[i] >= vertices.count) {
+        std::ostringstream msg;
+        msg << what << ": index " << indices[i] << " (element " << i << " of accessor " << primitive.indices
+            << ") is out of range for " << vertices.count << " vertices";
+        throw SceneError(msg.str());
+      }
+      const Vec3f& p = local.positions[vertices.base + indices[i]];
+      if (!is_finite(p)) {
+        std::ostringstream msg;
+        msg << what << ": vertex " << indices[i] << " of POSITION accessor " << position->second
+            << " has a non-finite coordinate (" << p.x << ", " << p.y << ", " << p.z << ")";
+        throw SceneError(msg.str());
+      }
     }
-    const auto base = static_cast<uint32_t>(local.positions.size());
-    local.positions.insert(local.positions.end(), positions.begin(), positions.end());
 
     auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
-      local.indices.insert(local.indices.end(), {base + a, base + b, base + c});
+      local.indices.insert(local.indices.end(), {vertices.base + a, vertices.base + b, vertices.base + c});
     };
     const size_t n = indices.size();
     if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -314,10 +354,14 @@ std::vector<long> node_parents(const tinygltf::Model& model, const std::string& 
             << ", out of range (the file has " << model.nodes.size() << " nodes)";
         throw SceneError(msg.str());
       }
-      if (parent[size_t(child)] >= 0 || size_t(child) == n) {
+      if (size_t(child) == n) {
+        throw SceneError(source + ": " + named("node", n, model.nodes[n].name) +
+                         " is its own child: glTF nodes must form trees");
+      }
+      if (parent[size_t(child)] >= 0) {
         std::ostringstream msg;
-        msg << source << ": node " << child << " has more than one parent (nodes " << parent[size_t(child)] << " and "
-            << n << "), or is its own child: glTF nodes must form trees";
+        msg << source << ": node " << child << " has two parents, nodes " << parent[size_t(child)] << " and " << n
+            << ": glTF nodes must form trees";
         throw SceneError(msg.str());
       }
       parent[size_t(child)] = long(n);

@@ -40,6 +40,10 @@ struct Avx2Isa {
   }
   static void store(float* p, F a) { _mm256_storeu_ps(p, a.v); }
   static void store_i(uint32_t* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a.v); }
+  static void store_masked(float* p, M m, F a) { _mm256_maskstore_ps(p, _mm256_castps_si256(m.v), a.v); }
+  static void store_masked_i(uint32_t* p, M m, I a) {
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.v), a.v);
+  }
   static float lane(F a, int i) { alignas(32) float t[8]; _mm256_store_ps(t, a.v); return t[i]; }
   static uint32_t lane_i(I a, int i) {
     alignas(32) uint32_t t[8]; _mm256_store_si256(reinterpret_cast<__m256i*>(t), a.v); return t[i];

@@ -23,6 +23,8 @@ struct Avx512Isa {
   static I gather_i(const uint32_t* base, I idx) { return {_mm512_i32gather_epi32(idx.v, base, 4)}; }
   static void store(float* p, F a) { _mm512_storeu_ps(p, a.v); }
   static void store_i(uint32_t* p, I a) { _mm512_storeu_si512(p, a.v); }
+  static void store_masked(float* p, M m, F a) { _mm512_mask_storeu_ps(p, m.v, a.v); }
+  static void store_masked_i(uint32_t* p, M m, I a) { _mm512_mask_storeu_epi32(p, m.v, a.v); }
   static float lane(F a, int i) { alignas(64) float t[16]; _mm512_store_ps(t, a.v); return t[i]; }
   static uint32_t lane_i(I a, int i) { alignas(64) uint32_t t[16]; _mm512_store_si512(t, a.v); return t[i]; }
   static F set_lane(F a, int i, float x) {

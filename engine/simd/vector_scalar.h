@@ -24,6 +24,8 @@ struct ScalarIsa {
   static I gather_i(const uint32_t* base, I idx) { return {base[idx.v]}; }
   static void store(float* p, F a) { *p = a.v; }
   static void store_i(uint32_t* p, I a) { *p = a.v; }
+  static void store_masked(float* p, M m, F a) { if (m.v) *p = a.v; }
+  static void store_masked_i(uint32_t* p, M m, I a) { if (m.v) *p = a.v; }
   static float lane(F a, int) { return a.v; }
   static uint32_t lane_i(I a, int) { return a.v; }
   static F set_lane(F, int, float x) { return {x}; }

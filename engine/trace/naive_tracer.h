@@ -21,14 +21,13 @@ class NaiveTracer final : public Tracer {
   TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) override;
 
  private:
-  TraceStats trace(const RayStream& rays, HitStream& hits, bool any_hit);
+  TraceStats trace(const RayStream& rays, bool any_hit);
   TracerOptions options_;
   const struct KernelTable& kernels_;
   TriangleSoup soup_;
   std::vector<uint32_t> tri_ids_;
   double build_ms_ = 0;
   PreparedRays prepared_;
-  HitStream occlusion_hits_;
 };
 
 }  // namespace dacrt

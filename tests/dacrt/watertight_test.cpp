@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <random>
 #include <set>
 #include <string>
@@ -37,11 +38,12 @@ struct Placement {
 std::vector<Placement> placements() {
   return {{"unit", Affine3f::identity()},
           {"translated_1e5", Affine3f::translation({1e5f, -1e5f, 1e5f})},
-          {"scaled_1e-4", Affine3f::scaling(1e-4f)},
+          {"scaled_1em4", Affine3f::scaling(1e-4f)},
           {"scaled_1e4", Affine3f::scaling(1e4f)}};
 }
 
 std::string placement_name(const ::testing::TestParamInfo<Placement>& info) { return info.param.name; }
+void PrintTo(const Placement& placement, std::ostream* os) { *os << placement.name; }
 
 /// Every undirected edge of an indexed mesh, once.
 std::vector<std::pair<uint32_t, uint32_t>> unique_edges(const TriangleMesh& mesh) {
@@ -169,7 +171,7 @@ TEST_P(WatertightClosedMesh, RaysFromOutsideThroughVerticesAndEdgesAllHit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, WatertightClosedMesh, ::testing::ValuesIn(placements()), placement_name);
+INSTANTIATE_TEST_SUITE_P(Watertight, WatertightClosedMesh, ::testing::ValuesIn(placements()), placement_name);
 
 /// A fan of `spokes` triangles around the vertex `hub` (index 0); the rim lies `rim_drop` below the hub plane, so
 /// rim_drop = 0 gives a flat disc and rim_drop > 0 a cone with its apex at the hub.
@@ -205,9 +207,10 @@ TEST_P(WatertightFan, RaysThroughTheSharedVertexAndSpokesAllHit) {
       }
       RayStream rays;
       for (const Vec3f& p : targets) {
-        // Elevations of 30..80 degrees above or below the hub's plane: never grazing the cone's flank (16.7
-        // degrees for rim_drop 0.3), so the first surface met is the target.
-        const float elevation = (30.f + 50.f * u(rng)) * 3.14159265f / 180.f, azimuth = 6.2831853f * u(rng);
+        // Elevations of 40..80 degrees above or below the hub's plane, steeper than any flank of the cone (for
+        // rim_drop 0.3 the steepest is a 3-spoke face: slope 0.3 / cos(60 deg) = 0.6, 31 degrees), so that the
+        // hub is never on the silhouette and the first surface met is the target.
+        const float elevation = (40.f + 40.f * u(rng)) * 3.14159265f / 180.f, azimuth = 6.2831853f * u(rng);
         const float side = u(rng) < 0.5f ? 1.f : -1.f, distance = 0.5f + 3.f * u(rng);
         const Vec3f offset{std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                            side * std::sin(elevation)};
@@ -220,7 +223,7 @@ TEST_P(WatertightFan, RaysThroughTheSharedVertexAndSpokesAllHit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, WatertightFan, ::testing::ValuesIn(placements()), placement_name);
+INSTANTIATE_TEST_SUITE_P(Watertight, WatertightFan, ::testing::ValuesIn(placements()), placement_name);
 
 }  // namespace
 }  // namespace dacrt

@@ -132,17 +132,29 @@ TEST(EmbreeTracer, SegmentLimitsExcludeHitsOutsideThem) {
   EXPECT_EQ(occluded, (OcclusionStream{0, 0, 1}));
 }
 
-TEST(EmbreeTracer, SegmentEndIsInclusiveAndStartExclusive) {
-  // Embree's depth test is tnear < t <= tfar (triangle_intersector_moeller.h). Cross-checks against the DACRT
-  // tracers, which accept t == tmin, depend on knowing this.
-  auto tracer = tracer_for(make_quad());
+TEST(EmbreeTracer, SegmentEndIsInclusiveAndStartExclusiveUnlessRobust) {
+  // Embree's default depth test is tnear < t <= tfar; robust mode takes tnear <= t. Cross-checks against the
+  // DACRT tracers, which accept t == tmin (an origin on a surface with tmin = 0), depend on knowing this.
   RayStream rays;
   rays.push_back({0.5f, -0.5f, 2}, {0, 0, -1}, 0.f, 2.f);
   rays.push_back({0.5f, -0.5f, 2}, {0, 0, -1}, 2.f, 3.f);
-  const HitStream hits = closest(*tracer, rays);
+  rays.push_back({0.5f, -0.5f, 0}, {0, 0, -1}, 0.f, kInf);  // starts on the quad
+  auto plain = tracer_for(make_quad());
+  const HitStream hits = closest(*plain, rays);
   EXPECT_EQ(hits.prim[0], 0u);
   EXPECT_EQ(hits.t[0], 2.f);
   EXPECT_EQ(hits.prim[1], HitStream::kNoHit);
+  EXPECT_EQ(hits.prim[2], HitStream::kNoHit);
+
+  EmbreeOptions robust_options;
+  robust_options.robust = true;
+  auto robust = tracer_for(make_quad(), 1, robust_options);
+  const HitStream robust_hits = closest(*robust, rays);
+  EXPECT_EQ(robust_hits.prim[0], 0u);
+  EXPECT_EQ(robust_hits.prim[1], 0u);
+  EXPECT_EQ(robust_hits.t[1], 2.f);
+  EXPECT_EQ(robust_hits.prim[2], 0u);
+  EXPECT_EQ(robust_hits.t[2], 0.f);
 }
 
 TEST(EmbreeTracer, BoxFacesAreHitFromOutside) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "scene/gltf_geometry_loader.h"
+#include "scene/procedural_random.h"
 #include "scene_test_support.h"
 
 namespace dacrt {
@@ -132,7 +133,11 @@ TEST(GltfErrors, NonFinitePosition) {
   std::vector<Vec3f> positions = unit_triangle();
   positions[1].y = std::numeric_limits<float>::quiet_NaN();
   w.set_scene({w.add_node({{"mesh", w.add_mesh(w.add_positions(positions))}})});
-  expect_scene_error(w.write_embedded(dir, "nan.gltf"), {"non-finite"});
+  expect_scene_error(w.write_embedded(dir, "nan.gltf"), {"mesh 0", "primitive 0", "vertex 1", "non-finite"});
+  // Huge but finite positions that a node's scale pushes past float range are caught after the transform.
+  GltfWriter overflow = valid_file();
+  overflow.doc["nodes"][0]["scale"] = {1e300, 1.0, 1.0};
+  expect_scene_error(overflow.write_embedded(dir, "overflow.gltf"), {"non-finite"});
 }
 
 TEST(GltfErrors, NoTriangles) {
@@ -187,7 +192,11 @@ TEST(GltfErrors, BadNodesAndScenes) {
   expect_scene_error(cycle.write_embedded(dir, "cycle.gltf"), {"node 0", "reached twice"});
   GltfWriter self = valid_file();
   self.doc["nodes"][0]["children"] = {0};
-  expect_scene_error(self.write_embedded(dir, "self.gltf"), {"own child"});
+  expect_scene_error(self.write_embedded(dir, "self.gltf"), {"node 0", "own child"});
+  GltfWriter two_parents = valid_file();
+  two_parents.doc["nodes"].push_back({{"children", {0}}});
+  two_parents.doc["nodes"].push_back({{"children", {0}}});
+  expect_scene_error(two_parents.write_embedded(dir, "two_parents.gltf"), {"node 0 has two parents", "1 and 2"});
   GltfWriter scene = valid_file();
   scene.doc["scene"] = 3;
   expect_scene_error(scene.write_embedded(dir, "scene.gltf"), {"default scene 3", "out of range"});
@@ -220,6 +229,45 @@ TEST(GltfErrors, RequiredCompressionExtensions) {
   w.doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
   w.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   expect_scene_error(w.write_embedded(dir, "draco.gltf"), {"KHR_draco_mesh_compression", "not supported"});
+}
+
+TEST(GltfErrors, CorruptedFilesLoadOrThrowSceneErrorNeverAnythingElse) {
+  // A file with most features (indices, nested nodes, rotation, a camera), then random byte damage: each
+  // damaged file must either load into a valid mesh or give a SceneError (run under ASan this also checks
+  // that no damage reads out of bounds).
+  GltfWriter w = valid_file();
+  w.doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
+  w.doc["nodes"][0]["children"] = {w.add_node({{"mesh", 0}, {"rotation", {0.0, 0.3, 0.0, 0.95}}})};
+  w.doc["scenes"][0]["nodes"].push_back(w.add_node({{"camera", 0}, {"translation", {0.0, 0.0, 4.0}}}));
+  TempDir dir;
+  SplitMix64 rng(2024);
+  for (const bool glb : {true, false}) {
+    const std::string original = glb ? w.write_glb(dir, "original.glb") : w.write_embedded(dir, "original.gltf");
+    std::ifstream in(original, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    int loaded = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      std::string damaged = bytes;
+      const int flips = 1 + int(rng.next() % 4);
+      for (int f = 0; f < flips; ++f) {
+        // JSON damage is more interesting with characters that keep it almost valid.
+        const char* json_chars = "0123456789-.e\"[]{},:";
+        damaged[rng.next() % damaged.size()] = glb ? char(rng.next()) : json_chars[rng.next() % 20];
+      }
+      if (rng.next() % 10 == 0) damaged.resize(rng.next() % damaged.size());
+      const std::string path = dir.file(glb ? "damaged.glb" : "damaged.gltf");
+      write_text(path, damaged);
+      try {
+        const LoadedScene s = load_gltf_geometry(path);
+        EXPECT_NO_THROW(validate_mesh(s.mesh, path));
+        ++loaded;
+      } catch (const SceneError&) {
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "trial " << trial << ": not a SceneError: " << e.what();
+      }
+    }
+    EXPECT_LT(loaded, 200) << "damage that never fails means the damage is not reaching the loader";
+  }
 }
 
 }  // namespace

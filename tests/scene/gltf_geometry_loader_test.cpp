@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -113,6 +114,26 @@ TEST(GltfGeometryLoader, ReadsU8U16AndU32Indices) {
     ASSERT_EQ(s.mesh.triangle_count(), 2u);
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(s.mesh.vertex(i / 3, int(i % 3)), quad[expected[i]]);
   }
+}
+
+TEST(GltfGeometryLoader, SharesAccessorsAcrossPrimitivesAndDropsUnusedVertices) {
+  TempDir dir;
+  GltfWriter w;
+  // Five vertices, the last one NaN and used by no triangle; two primitives index the first four.
+  std::vector<Vec3f> vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}};
+  vertices[4].x = std::numeric_limits<float>::quiet_NaN();
+  const int positions = w.add_positions(vertices);
+  const int first = w.add_indices(std::vector<uint8_t>{0, 1, 2});
+  const int second = w.add_indices(std::vector<uint8_t>{0, 2, 3});
+  w.doc["meshes"].push_back(
+      {{"primitives", {GltfWriter::primitive(positions, first), GltfWriter::primitive(positions, second)}}});
+  w.set_scene({w.add_node({{"mesh", 0}})});
+  const LoadedScene s = load_gltf_geometry(w.write_embedded(dir, "shared.gltf"));
+  ASSERT_EQ(s.mesh.triangle_count(), 2u);
+  EXPECT_EQ(s.mesh.positions.size(), 4u) << "the shared accessor is read once; the unused vertex is dropped";
+  EXPECT_EQ(s.mesh.vertex(1, 0), vertices[0]);
+  EXPECT_EQ(s.mesh.vertex(1, 1), vertices[2]);
+  EXPECT_EQ(s.mesh.vertex(1, 2), vertices[3]);
 }
 
 TEST(GltfGeometryLoader, HonoursByteStrideAndByteOffsets) {

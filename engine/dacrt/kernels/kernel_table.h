@@ -10,15 +10,19 @@
 
 namespace dacrt {
 
-/// The tracer's per-call view of a ray stream. thit starts at the ray's tmax and shrinks as hits are found;
-/// an occluded shadow ray gets thit = kOccludedThit so that every later box and triangle test rejects it.
+/// The tracer's working copy of a ray stream, structure of arrays, 40 bytes per ray. DACRT partitions these
+/// records physically (ray_partition.h), as Áfra does, so that every node's rays are contiguous: the filter and
+/// the leaf read them with plain vector loads, and incoherent streams cost no cache miss per ray and node.
+/// thit starts at the ray's tmax and shrinks as hits are found; an occluded shadow ray gets thit = kOccludedThit
+/// so that every later box and triangle test rejects it. The direction is kept only as its reciprocal: the
+/// watertight test derives its shear from it (kernels_impl.h), so the records need no copy of d.
 struct RayArrays {
-  const float *ox, *oy, *oz;
-  const float *dx, *dy, *dz;
-  const float *ix, *iy, *iz;  ///< 1/d with zeros replaced by +-FLT_MAX, so no box test meets 0 * inf
-  const float* tmin;
+  float *ox, *oy, *oz;
+  float *ix, *iy, *iz;  ///< 1/d with zeros replaced by +-FLT_MAX, so no box test meets 0 * inf
+  float* tmin;
   float* thit;
-  uint32_t* prim;
+  uint32_t* prim;       ///< closest (or any) hit so far, HitStream::kNoHit when none
+  uint32_t* ray;        ///< index of the ray in the caller's stream
 };
 inline constexpr float kOccludedThit = -1.f;
 
@@ -45,15 +49,15 @@ struct CandidateCounts {
 struct KernelTable {
   const char* name;
   int width;  ///< SIMD lanes
-  /// Stable in-place partition of ids[0, n): rays whose live segment [tmin, thit] meets the box come first.
-  /// Returns their count. `scratch` holds n entries.
-  size_t (*filter_rays)(const RayArrays&, const FilterBox&, uint32_t* ids, size_t n, uint32_t* scratch);
-  /// Brute force: every ray of ray_ids against every triangle of tri_ids (9 floats each in `vertices`), the
-  /// watertight test of Woop, Benthin and Wald (JCGT 2013). Closest hit: smaller t wins, ties the lower index.
-  void (*leaf_closest)(const RayArrays&, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+  /// Tests the live segments [tmin, thit] of records [begin, begin + n) against the box and sets bit k of
+  /// `inside` (64 per word, n bits) when record begin + k meets it. Returns how many do.
+  size_t (*classify_rays)(const RayArrays&, const FilterBox&, size_t begin, size_t n, uint64_t* inside);
+  /// Brute force: records [begin, begin + n) against every triangle of tri_ids (9 floats each in `vertices`),
+  /// the watertight test of Woop, Benthin and Wald (JCGT 2013). Closest hit: smaller t wins, ties the lower index.
+  void (*leaf_closest)(const RayArrays&, const float* vertices, size_t begin, size_t ray_count,
                        const uint32_t* tri_ids, size_t tri_count);
   /// Any hit: the first accepted triangle marks the ray occluded.
-  void (*leaf_any)(const RayArrays&, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+  void (*leaf_any)(const RayArrays&, const float* vertices, size_t begin, size_t ray_count,
                    const uint32_t* tri_ids, size_t tri_count);
   /// Nabata et al. Algorithm 2 for all samples against `candidate_count` pairs of boxes.
   void (*count_sample_hits)(const SampleRays&, const FilterBox* left, const FilterBox* right, int candidate_count,

@@ -4,7 +4,6 @@
 // (no FMA contraction: -ffp-contract=off), so the scalar, AVX2 and AVX-512 tables give bit-identical hits.
 // Internal linkage, like the vector types (see engine/simd/vector_scalar.h).
 
-#include <cstring>
 #include <limits>
 
 #include "dacrt/conservative_box.h"
@@ -47,26 +46,23 @@ struct KernelsFor {
     return S::le(tn, tf);
   }
 
-  static size_t filter_rays(const RayArrays& r, const FilterBox& box, uint32_t* ids, size_t n, uint32_t* scratch) {
-    size_t pass = 0, fail = 0, i = 0;
-    // Full groups only: compress_store may write a whole vector, which stays inside [pass, i + W) <= n.
-    for (; i + W <= n; i += W) {
-      const I idx = S::load_i(ids + i);
-      const M inside = slab(box, S::gather(r.ox, idx), S::gather(r.oy, idx), S::gather(r.oz, idx),
-                            S::gather(r.ix, idx), S::gather(r.iy, idx), S::gather(r.iz, idx),
-                            S::gather(r.tmin, idx), S::gather(r.thit, idx), nullptr);
-      pass += S::compress_store(ids + pass, inside, idx);
-      fail += S::compress_store(scratch + fail, S::mnot(inside), idx);
+  static size_t classify_rays(const RayArrays& r, const FilterBox& box, size_t begin, size_t n, uint64_t* inside) {
+    static_assert(64 % W == 0, "a group of lanes must not straddle two mask words");
+    const size_t words = (n + 63) / 64;
+    for (size_t w = 0; w < words; ++w) inside[w] = 0;
+    size_t count = 0;
+    // Records are padded past the stream's end (PreparedRays), so the last partial group may load whole
+    // vectors; its extra lanes are masked off.
+    for (size_t g = 0; g < n; g += W) {
+      const size_t k = begin + g;
+      M hit = slab(box, S::load(r.ox + k), S::load(r.oy + k), S::load(r.oz + k), S::load(r.ix + k),
+                   S::load(r.iy + k), S::load(r.iz + k), S::load(r.tmin + k), S::load(r.thit + k), nullptr);
+      if (n - g < size_t(W)) hit = S::mand(hit, S::first_lanes(int(n - g)));
+      const uint64_t bits = S::bits(hit);
+      inside[g / 64] |= bits << (g % 64);
+      count += size_t(__builtin_popcountll(bits));
     }
-    using One = KernelsFor<simd::ScalarIsa>;
-    for (; i < n; ++i) {
-      const uint32_t id = ids[i];
-      const bool inside = One::slab(box, {r.ox[id]}, {r.oy[id]}, {r.oz[id]}, {r.ix[id]}, {r.iy[id]}, {r.iz[id]},
-                                    {r.tmin[id]}, {r.thit[id]}, nullptr).v;
-      if (inside) ids[pass++] = id; else scratch[fail++] = id;
-    }
-    std::memcpy(ids + pass, scratch, fail * sizeof(uint32_t));
-    return pass;
+    return count;
   }
 
   /// Picks component `kz` of (x, y, z) per lane, and the two that follow it cyclically (kx = kz+1, ky = kz+2).
@@ -79,30 +75,35 @@ struct KernelsFor {
   };
 
   template <bool AnyHit>
-  static void leaf(const RayArrays& r, const float* vertices, const uint32_t* ray_ids, size_t ray_count,
+  static void leaf(const RayArrays& r, const float* vertices, size_t begin, size_t ray_count,
                    const uint32_t* tri_ids, size_t tri_count) {
     const F zero = S::broadcast(0.f);
     for (size_t g = 0; g < ray_count; g += W) {
       const int lanes = static_cast<int>(ray_count - g < size_t(W) ? ray_count - g : size_t(W));
       const M active = S::first_lanes(lanes);
-      alignas(64) uint32_t id_lanes[W];
-      for (int k = 0; k < W; ++k) id_lanes[k] = ray_ids[g + (k < lanes ? k : 0)];  // pad with a valid ray
-      const I idx = S::load_i(id_lanes);
-      const F ox = S::gather(r.ox, idx), oy = S::gather(r.oy, idx), oz = S::gather(r.oz, idx);
-      const F dx = S::gather(r.dx, idx), dy = S::gather(r.dy, idx), dz = S::gather(r.dz, idx);
-      const F tmin = S::gather(r.tmin, idx);
-      F thit = S::gather(r.thit, idx);
-      I prim = S::gather_i(r.prim, idx);
+      const size_t k = begin + g;
+      const F ox = S::load(r.ox + k), oy = S::load(r.oy + k), oz = S::load(r.oz + k);
+      const F ix = S::load(r.ix + k), iy = S::load(r.iy + k), iz = S::load(r.iz + k);
+      const F tmin = S::load(r.tmin + k);
+      F thit = S::load(r.thit + k);
+      I prim = S::load_i(r.prim + k);
 
-      // Per-ray constants of the watertight test (Woop et al. 2013 §3): kz = axis of the largest |d|, then the
-      // shear that maps the ray onto +z: Sx = dx/dz, Sy = dy/dz, Sz = 1/dz in the permuted frame.
-      const F ax = S::abs(dx), ay = S::abs(dy), az = S::abs(dz);
+      // Per-ray constants of the watertight test (Woop et al. 2013 §3): kz = axis of the largest |d|, i.e. of the
+      // smallest |1/d|, then the shear that maps the ray onto +z. Woop's Sx = dx/dz, Sy = dy/dz, Sz = 1/dz are
+      // formed from the reciprocals (Sx = (1/dz) / (1/dx)); any per-ray shear keeps the test watertight, since
+      // every triangle meets the same transformed ray.
+      const F ax = S::abs(ix), ay = S::abs(iy), az = S::abs(iz);
       Permutation perm;
-      perm.is_x = S::mand(S::gt(ax, ay), S::gt(ax, az));
-      perm.is_y = S::mandnot(S::gt(ay, az), perm.is_x);
-      const F Dz = perm.z(dx, dy, dz), Dx = perm.x(dx, dy, dz), Dy = perm.y(dx, dy, dz);
+      perm.is_x = S::mand(S::lt(ax, ay), S::lt(ax, az));
+      perm.is_y = S::mandnot(S::lt(ay, az), perm.is_x);
+      const F Iz = perm.z(ix, iy, iz), Ix = perm.x(ix, iy, iz), Iy = perm.y(ix, iy, iz);
       const F Oz = perm.z(ox, oy, oz), Ox = perm.x(ox, oy, oz), Oy = perm.y(ox, oy, oz);
-      const F Sx = S::div(Dx, Dz), Sy = S::div(Dy, Dz), Sz = S::div(S::broadcast(1.f), Dz);
+      // A zero direction component became +-FLT_MAX (safe_reciprocal): its shear must be exactly 0, as dx/dz
+      // would be, not a denormal that tilts a ray lying in an axis-aligned plane out of it.
+      const F max_float = S::broadcast(std::numeric_limits<float>::max());
+      const F Sx = S::select(S::eq(S::abs(Ix), max_float), zero, S::div(Iz, Ix));
+      const F Sy = S::select(S::eq(S::abs(Iy), max_float), zero, S::div(Iz, Iy));
+      const F Sz = Iz;
 
       for (size_t j = 0; j < tri_count; ++j) {
         const uint32_t tri = tri_ids[j];
@@ -148,10 +149,8 @@ struct KernelsFor {
           prim = S::select_i(accept, tri_v, prim);
         }
       }
-      for (int k = 0; k < lanes; ++k) {
-        r.thit[id_lanes[k]] = S::lane(thit, k);
-        r.prim[id_lanes[k]] = S::lane_i(prim, k);
-      }
+      S::store_masked(r.thit + k, active, thit);
+      S::store_masked_i(r.prim + k, active, prim);
     }
   }
 
@@ -196,7 +195,7 @@ struct KernelsFor {
   }
 
   static KernelTable table(const char* name) {
-    return {name, W, &filter_rays, &leaf<false>, &leaf<true>, &count_sample_hits};
+    return {name, W, &classify_rays, &leaf<false>, &leaf<true>, &count_sample_hits};
   }
 };
 

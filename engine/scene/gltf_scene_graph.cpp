@@ -1,0 +1,168 @@
+#include "scene/gltf_scene_graph.h"
+
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "scene/triangle_mesh.h"
+
+namespace dacrt::gltf {
+namespace {
+
+Mat4d local_transform(const tinygltf::Node& node, size_t index, const std::string& source) {
+  const std::string what = source + ": " + describe("node", index, node.name);
+  auto check = [&](const std::vector<double>& values, size_t expected, const char* property) {
+    if (!values.empty() && values.size() != expected) {
+      throw SceneError(what + ": " + property + " has " + std::to_string(values.size()) + " numbers, not " +
+                       std::to_string(expected));
+    }
+    for (double v : values) {
+      if (!std::isfinite(v)) throw SceneError(what + ": " + property + " has a non-finite number");
+    }
+  };
+  check(node.matrix, 16, "matrix");
+  check(node.translation, 3, "translation");
+  check(node.rotation, 4, "rotation");
+  check(node.scale, 3, "scale");
+  Mat4d local;
+  if (!node.matrix.empty()) {
+    // glTF stores matrices column-major (glTF 2.0 specification, "Transformations").
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) local.m[r][c] = node.matrix[size_t(c) * 4 + size_t(r)];
+    return local;
+  }
+  // T * R * S, with R from the unit quaternion (x, y, z, w); normalised here, as writers round it.
+  double x = 0, y = 0, z = 0, w = 1;
+  if (!node.rotation.empty()) {
+    x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
+    const double norm = std::sqrt(x * x + y * y + z * z + w * w);
+    if (!(norm > 1e-12)) throw SceneError(what + ": rotation is a zero quaternion");
+    x /= norm, y /= norm, z /= norm, w /= norm;
+  }
+  const double rotation[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                                 {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                                 {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+  const double scale[3] = {node.scale.empty() ? 1.0 : node.scale[0], node.scale.empty() ? 1.0 : node.scale[1],
+                           node.scale.empty() ? 1.0 : node.scale[2]};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) local.m[r][c] = rotation[r][c] * scale[c];
+    local.m[r][3] = node.translation.empty() ? 0.0 : node.translation[size_t(r)];
+  }
+  return local;
+}
+
+/// Checks that the nodes form a forest (glTF 2.0 specification, "Nodes and Hierarchy": each node has at most
+/// one parent) and returns each node's parent, -1 for roots.
+std::vector<long> node_parents(const tinygltf::Model& model, const std::string& source) {
+  std::vector<long> parent(model.nodes.size(), -1);
+  for (size_t n = 0; n < model.nodes.size(); ++n) {
+    for (int child : model.nodes[n].children) {
+      if (child < 0 || static_cast<size_t>(child) >= model.nodes.size()) {
+        std::ostringstream msg;
+        msg << source << ": " << describe("node", n, model.nodes[n].name) << " has child " << child
+            << ", out of range (the file has " << model.nodes.size() << " nodes)";
+        throw SceneError(msg.str());
+      }
+      if (size_t(child) == n) {
+        throw SceneError(source + ": " + describe("node", n, model.nodes[n].name) +
+                         " is its own child: glTF nodes must form trees");
+      }
+      if (parent[size_t(child)] >= 0) {
+        std::ostringstream msg;
+        msg << source << ": node " << child << " has two parents, nodes " << parent[size_t(child)] << " and " << n
+            << ": glTF nodes must form trees";
+        throw SceneError(msg.str());
+      }
+      parent[size_t(child)] = long(n);
+    }
+  }
+  return parent;
+}
+
+/// The scene's root nodes: those of the default scene, else of scene 0, else every parentless node.
+std::vector<size_t> scene_roots(const tinygltf::Model& model, const std::vector<long>& parent,
+                                const std::string& source) {
+  std::vector<size_t> roots;
+  if (model.scenes.empty()) {
+    for (size_t n = 0; n < model.nodes.size(); ++n)
+      if (parent[n] < 0) roots.push_back(n);
+    return roots;
+  }
+  const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+  if (static_cast<size_t>(scene) >= model.scenes.size()) {
+    std::ostringstream msg;
+    msg << source << ": the default scene " << scene << " is out of range (the file has " << model.scenes.size()
+        << " scenes)";
+    throw SceneError(msg.str());
+  }
+  for (int node : model.scenes[size_t(scene)].nodes) {
+    if (node < 0 || static_cast<size_t>(node) >= model.nodes.size()) {
+      std::ostringstream msg;
+      msg << source << ": scene " << scene << " lists node " << node << ", out of range (the file has "
+          << model.nodes.size() << " nodes)";
+      throw SceneError(msg.str());
+    }
+    roots.push_back(size_t(node));
+  }
+  return roots;
+}
+
+/// Depth-first over the scene's trees (children in file order), collecting mesh instances and camera nodes.
+/// Iterative, so a deep hierarchy cannot overflow the stack; a node reached twice means the file's hierarchy is
+/// not a forest (a root that is also a child, or a cycle through a root) and is refused.
+void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, const std::string& source,
+                SceneInstances& out) {
+  std::vector<char> visited(model.nodes.size(), 0);
+  std::vector<std::pair<size_t, Mat4d>> stack;
+  for (auto root = roots.rbegin(); root != roots.rend(); ++root) stack.emplace_back(*root, Mat4d{});
+  while (!stack.empty()) {
+    const auto [index, parent_world] = stack.back();
+    stack.pop_back();
+    const tinygltf::Node& node = model.nodes[index];
+    if (visited[index]) {
+      throw SceneError(source + ": " + describe("node", index, node.name) +
+                       " is reached twice from the scene's roots: glTF nodes must form disjoint trees");
+    }
+    visited[index] = 1;
+    const Mat4d world = parent_world * local_transform(node, index, source);
+    if (node.mesh >= 0) {
+      if (static_cast<size_t>(node.mesh) >= model.meshes.size()) {
+        std::ostringstream msg;
+        msg << source << ": " << describe("node", index, node.name) << " uses mesh " << node.mesh
+            << ", out of range (the file has " << model.meshes.size() << " meshes)";
+        throw SceneError(msg.str());
+      }
+      out.meshes.push_back({size_t(node.mesh), world});
+    }
+    if (node.camera >= 0) {
+      if (static_cast<size_t>(node.camera) >= model.cameras.size()) {
+        std::ostringstream msg;
+        msg << source << ": " << describe("node", index, node.name) << " uses camera " << node.camera
+            << ", out of range (the file has " << model.cameras.size() << " cameras)";
+        throw SceneError(msg.str());
+      }
+      if (model.cameras[size_t(node.camera)].type == "perspective") {
+        out.cameras.push_back({index, size_t(node.camera), world});
+      }
+    }
+    for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
+      stack.emplace_back(size_t(*child), world);
+    }
+  }
+}
+
+}  // namespace
+
+std::string describe(const char* kind, size_t index, const std::string& name) {
+  std::string s = std::string(kind) + " " + std::to_string(index);
+  if (!name.empty()) s += " ('" + name + "')";
+  return s;
+}
+
+SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source) {
+  SceneInstances instances;
+  walk_scene(model, scene_roots(model, node_parents(model, source), source), source, instances);
+  return instances;
+}
+
+}  // namespace dacrt::gltf
