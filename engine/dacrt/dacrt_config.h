@@ -42,6 +42,10 @@ struct DacrtConfig {
   int sampling_min_rays = 1000;
   /// 1 - C_bv / (C_child N_child), ~0.5 for a box node (Nabata eqs. 5-6).
   float skip_alpha_threshold = 0.5f;
+  /// C_bv and C_tri, the costs of one ray/box and one ray/triangle test in our kernels, for eq. 5 at children
+  /// that will be leaves (filter_skipping.h). Their ratio was measured with dacrt-bench [D].
+  float box_test_cost = 1.f;
+  float triangle_test_cost = 2.f;
   RaySampling sampling = RaySampling::strided;
   /// Nabata Algorithm 2 counts a sample that misses both candidate boxes toward n_R (inf < inf is false).
   /// false counts it for neither side [D, an option to measure].

@@ -83,8 +83,10 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   if (config.skip_filtering && sampled) {  // mechanism 3
     const float alpha_left = float(counts[j].hits_left) / float(sample_count);
     const float alpha_right = float(counts[j].hits_right) / float(sample_count);
-    split.left.filter_rays = !should_skip_filtering(alpha_left, config.skip_alpha_threshold);
-    split.right.filter_rays = !should_skip_filtering(alpha_right, config.skip_alpha_threshold);
+    split.left.filter_rays =
+        !should_skip_filtering(alpha_left, skip_alpha_threshold(candidates.left_count[j], config));
+    split.right.filter_rays =
+        !should_skip_filtering(alpha_right, skip_alpha_threshold(candidates.right_count[j], config));
   }
 
   const size_t left_count = partition_triangles(ctx.soup, binning, candidates.last_left_bin[j], tri_ids, tri_count);

@@ -13,7 +13,7 @@ constexpr size_t kPadding = 16;
 
 float safe_reciprocal(float d) {
   const float r = 1.f / d;
-  return std::isfinite(r) ? r : std::copysign(FLT_MAX, d);
+  return std::fabs(r) <= FLT_MAX ? r : std::copysign(FLT_MAX, d);  // written so that the loop vectorises
 }
 
 void PreparedRays::prepare(const RayStream& rays, int threads) {

@@ -5,6 +5,8 @@ add_library(dacrt_scene STATIC
   camera_pose.cpp
   mesh_builders.cpp
   gltf_accessor_reader.cpp
+  gltf_scene_graph.cpp
+  gltf_mesh_instancer.cpp
   gltf_geometry_loader.cpp
   hall_scene.cpp
   atrium_scene.cpp

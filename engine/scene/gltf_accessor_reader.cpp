@@ -155,7 +155,8 @@ AccessorLayout layout_of(const tinygltf::Model& model, const tinygltf::Accessor&
   }
   layout.sparse_index_size = component_size(index_type);
   layout.sparse_count = static_cast<size_t>(sparse.count);
-  // Sparse indices and values are tightly packed whatever their bufferViews' byteStride says (same section).
+  // Sparse indices and values are tightly packed whatever their bufferViews' byteStride says (glTF 2.0
+  // specification, "Sparse Accessors").
   layout.sparse_indices = locate(model, sparse.indices.bufferView, size_t(sparse.indices.byteOffset),
                                  layout.sparse_count, layout.sparse_index_size, layout.sparse_index_size,
                                  sparse_what + " indices");

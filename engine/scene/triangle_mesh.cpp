@@ -20,7 +20,8 @@ void TriangleMesh::add_triangle(const Vec3f& a, const Vec3f& b, const Vec3f& c) 
 void TriangleMesh::append(const TriangleMesh& other) {
   const auto base = static_cast<uint32_t>(positions.size());
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
-  indices.reserve(indices.size() + other.indices.size());
+  // No reserve here: an exact reserve per call defeats the vector's geometric growth and made building a
+  // scene from many parts quadratic.
   for (uint32_t index : other.indices) indices.push_back(base + index);
 }
 
