@@ -24,7 +24,7 @@ uint64_t node_key(size_t ray_count, size_t tri_count, const BBox3f& box, uint32_
          (uint64_t(bits[0]) << 32 | bits[1]) ^ (uint64_t(bits[2]) << 16);
 }
 
-/// The sign of the direction on `axis`, from the reciprocal (same sign; +-0 became +-FLT_MAX).
+/// The sign of the direction on `axis`, from the reciprocal (same sign; +-0 became +-inf).
 float direction_on_axis(const RayArrays& rays, size_t record, int axis) {
   return axis == 0 ? rays.ix[record] : (axis == 1 ? rays.iy[record] : rays.iz[record]);
 }

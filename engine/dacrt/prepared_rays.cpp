@@ -11,10 +11,7 @@ namespace {
 constexpr size_t kPadding = 16;
 }  // namespace
 
-float safe_reciprocal(float d) {
-  const float r = 1.f / d;
-  return std::fabs(r) <= FLT_MAX ? r : std::copysign(FLT_MAX, d);  // written so that the loop vectorises
-}
+float safe_reciprocal(float d) { return 1.f / d; }
 
 void PreparedRays::prepare(const RayStream& rays, int threads) {
   validate_rays(rays);

@@ -1,6 +1,6 @@
 #pragma once
 // The per-call working copy of a ray stream shared by the DACRT tracers and the brute-force oracle: validation,
-// the 40-byte records of RayArrays (zero-fixed reciprocals, DACRT-NOTES §6.2 step 3; thit = tmax; no hit), and
+// the 40-byte records of RayArrays (reciprocal directions, DACRT-NOTES §6.2 step 3; thit = tmax; no hit), and
 // writing the results back to the caller's order at the end.
 
 #include <cstdint>
@@ -34,8 +34,8 @@ class PreparedRays {
   float max_abs_origin_ = 0.f;
 };
 
-/// 1/d, with +-0 (and denormals whose reciprocal overflows) mapped to +-FLT_MAX of the same sign: the slab test
-/// then computes (b - o) * huge, which is finite or +-inf but never 0 * inf = NaN (Embree's rcp_safe idea).
+/// 1/d in IEEE arithmetic: +-0 (and denormals whose reciprocal overflows) give +-inf, which the slab test
+/// (kernels_impl.h) multiplies only by offsets it has made non-zero, and the shear turns into an exact 0.
 float safe_reciprocal(float d);
 
 /// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <ostream>
 #include <random>
@@ -26,7 +27,10 @@ namespace dacrt {
 
 // Names the ISA in gtest's failure messages (ADL finds it here, beside KernelIsa; static: this file's own).
 static void PrintTo(KernelIsa isa, std::ostream* os) {
-  *os << (isa == KernelIsa::scalar ? "scalar" : isa == KernelIsa::avx2 ? "avx2" : isa == KernelIsa::avx512 ? "avx512" : "automatic");
+  *os << (isa == KernelIsa::scalar   ? "scalar"
+          : isa == KernelIsa::avx2   ? "avx2"
+          : isa == KernelIsa::avx512 ? "avx512"
+                                     : "automatic");
 }
 
 namespace {
@@ -261,7 +265,8 @@ void add_flat_box_cases(const FilterBox& box, uint64_t seed, HandRays& rays) {
       }
       for (int zeros = 0; zeros < 4; ++zeros) {
         rays.add(p, {0.f, 0.f, zeros & 1 ? -1.f : 1.f}, 0.f, kInf, true, "on a flat box, normal:");
-        rays.add(p, {normal(rng), normal(rng), signed_zero(zeros & 1)}, 0.f, kInf, true, "on a flat box, in its plane:");
+        rays.add(p, {normal(rng), normal(rng), signed_zero(zeros & 1)}, 0.f, kInf, true,
+                 "on a flat box, in its plane:");
         for (float dir : {-1.f, 1.f}) {
           // In the plane, from 3 outside along x, towards the box.
           const Vec3f o{dir > 0 ? box.lo[0] - 3.f : box.hi[0] + 3.f, p.y, z};
@@ -275,27 +280,42 @@ void add_flat_box_cases(const FilterBox& box, uint64_t seed, HandRays& rays) {
   }
 }
 
-/// Classifies records [begin, begin + n) and checks each bit against the ray's required classification, the
-/// returned count, and that no bit past n is set.
-void expect_classified(const KernelTable& kernels, HandRays& rays, const FilterBox& box, size_t begin, size_t n) {
-  const RayArrays arrays = rays.arrays();
-  std::vector<uint64_t> inside((n + 63) / 64 + 1, ~uint64_t(0));
-  const size_t count = kernels.classify_rays(arrays, box, begin, n, inside.data());
-  size_t set = 0, dropped = 0, kept = 0;
-  std::string first_dropped, first_kept;
-  for (size_t k = 0; k < n; ++k) {
-    const bool bit = (inside[k / 64] >> (k % 64)) & 1;
-    set += bit;
-    const size_t i = begin + k;
-    if (rays.keep(i) && !bit && dropped++ == 0) first_dropped = rays.label(i);
-    if (!rays.keep(i) && bit && kept++ == 0) first_kept = rays.label(i);
-  }
-  EXPECT_EQ(dropped, 0u) << dropped << " rays that meet the box were dropped; first: " << first_dropped;
-  EXPECT_EQ(kept, 0u) << kept << " rays that clearly miss were kept; first: " << first_kept;
-  EXPECT_EQ(count, set) << "the returned count is not the number of bits set";
+/// The classification bits of records [begin, begin + n), with the returned count; checks that the count is the
+/// number of bits set and that no bit past n is set.
+std::vector<bool> classify(const KernelTable& kernels, HandRays& rays, const FilterBox& box, size_t begin, size_t n) {
+  std::vector<uint64_t> inside((n + 63) / 64 + 1, ~uint64_t(0));  // stale bits the kernel must clear
+  const size_t count = kernels.classify_rays(rays.arrays(), box, begin, n, inside.data());
+  std::vector<bool> bits(n);
+  for (size_t k = 0; k < n; ++k) bits[k] = (inside[k / 64] >> (k % 64)) & 1;
+  EXPECT_EQ(count, size_t(std::count(bits.begin(), bits.end(), true))) << "the count is not the bits set";
   if (n % 64 != 0) {
     EXPECT_EQ(inside[n / 64] >> (n % 64), 0u) << "bits set past n = " << n;
   }
+  return bits;
+}
+
+/// Classifies all records and checks each against its required classification; a failure names how many rays of
+/// each kind were misclassified and the first one.
+void expect_classified(const KernelTable& kernels, HandRays& rays, const FilterBox& box) {
+  const std::vector<bool> bits = classify(kernels, rays, box, 0, rays.size());
+  std::map<std::string, size_t> dropped, kept;  // per kind (the label up to its colon)
+  std::string first_dropped, first_kept;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    if (bits[i] == rays.keep(i)) continue;
+    const std::string kind = rays.label(i).substr(0, rays.label(i).find(':'));
+    auto& tally = rays.keep(i) ? dropped : kept;
+    std::string& first = rays.keep(i) ? first_dropped : first_kept;
+    if (first.empty()) first = rays.label(i);
+    ++tally[kind];
+  }
+  const auto summary = [](const std::map<std::string, size_t>& tally) {
+    std::string text;
+    for (const auto& [kind, count] : tally) text += "\n  " + std::to_string(count) + " x " + kind;
+    return text;
+  };
+  EXPECT_TRUE(dropped.empty()) << "rays that meet the box were dropped:" << summary(dropped)
+                               << "\nfirst: " << first_dropped;
+  EXPECT_TRUE(kept.empty()) << "rays that clearly miss were kept:" << summary(kept) << "\nfirst: " << first_kept;
 }
 
 TEST_P(KernelIsaTest, ClassifyKeepsEveryRayThatMeetsABoxAndDropsClearMisses) {
@@ -303,11 +323,21 @@ TEST_P(KernelIsaTest, ClassifyKeepsEveryRayThatMeetsABoxAndDropsClearMisses) {
   HandRays rays;
   add_box_cases(box, 7, rays);
   ASSERT_GT(rays.size(), 1000u);
-  // Whole range, then ranges that start mid-vector and end in a partial group.
-  for (size_t begin : {size_t(0), size_t(1), size_t(13), size_t(64)}) {
-    for (size_t n : {rays.size() - begin, size_t(1), size_t(15), size_t(16), size_t(17), size_t(63), size_t(65)}) {
+  expect_classified(kernels(), rays, box);
+}
+
+// Ranges that start mid-vector and end in a partial group classify each record as the whole range does.
+TEST_P(KernelIsaTest, ClassifyGivesTheSameBitsForAnySubrange) {
+  const FilterBox box = make_box({-1.f, -0.5f, 0.25f}, {1.f, 0.5f, 2.25f});
+  HandRays rays;
+  add_box_cases(box, 7, rays);
+  const std::vector<bool> whole = classify(kernels(), rays, box, 0, rays.size());
+  for (size_t begin : {size_t(0), size_t(1), size_t(13), size_t(64), size_t(1001)}) {
+    for (size_t n : {size_t(0), size_t(1), size_t(15), size_t(16), size_t(17), size_t(63), size_t(64), size_t(65),
+                     rays.size() - begin}) {
       SCOPED_TRACE("begin " + std::to_string(begin) + ", n " + std::to_string(n));
-      expect_classified(kernels(), rays, box, begin, n);
+      const std::vector<bool> part = classify(kernels(), rays, box, begin, n);
+      EXPECT_TRUE(std::equal(part.begin(), part.end(), whole.begin() + begin));
     }
   }
 }
@@ -316,7 +346,7 @@ TEST_P(KernelIsaTest, ClassifyIsConservativeOnAZeroThicknessBox) {
   const FilterBox box = make_box({-1.f, -0.5f, 0.75f}, {1.f, 0.5f, 0.75f});
   HandRays rays;
   add_flat_box_cases(box, 11, rays);
-  expect_classified(kernels(), rays, box, 0, rays.size());
+  expect_classified(kernels(), rays, box);
 }
 
 // The same cases through the tracer's own padding (padded_box): what the recursion actually classifies against.
@@ -327,8 +357,8 @@ TEST_P(KernelIsaTest, ClassifyIsConservativeOnPaddedBoxes) {
   add_flat_box_cases(make_box(flat.lo, flat.hi), 17, flat_rays);
   // The tracer pads by kAbsoluteBoxPaddingScale times the scene's and origins' magnitude (here about 4).
   const float absolute = kAbsoluteBoxPaddingScale * 4.f;
-  expect_classified(kernels(), thick_rays, padded_box(thick, absolute), 0, thick_rays.size());
-  expect_classified(kernels(), flat_rays, padded_box(flat, absolute), 0, flat_rays.size());
+  expect_classified(kernels(), thick_rays, padded_box(thick, absolute));
+  expect_classified(kernels(), flat_rays, padded_box(flat, absolute));
 }
 
 // ---- The partition that follows the classification ----------------------------------------------------------
@@ -343,7 +373,10 @@ TEST(KernelPartition, MovesTheMarkedRecordsToTheFrontAsAPermutation) {
       SCOPED_TRACE("total " + std::to_string(total) + ", density " + std::to_string(density));
       HandRays rays;
       std::normal_distribution<float> normal;
-      for (size_t i = 0; i < total + 70; ++i) rays.add({float(i), -float(i), 0.5f * float(i)}, {normal(rng), 1.f, normal(rng)}, 0.f, float(i), false, "");
+      // Records whose fields all derive from their id, 70 more than the range so that it can sit inside.
+      for (size_t i = 0; i < total + 70; ++i) {
+        rays.add({float(i), -float(i), 0.5f * float(i)}, {normal(rng), 1.f, normal(rng)}, 0.f, float(i), false, "");
+      }
       const RayArrays r = rays.arrays();
       const size_t begin = total % 7, n = total;
       std::bernoulli_distribution marked(density);
@@ -368,7 +401,8 @@ TEST(KernelPartition, MovesTheMarkedRecordsToTheFrontAsAPermutation) {
           ASSERT_EQ(id, i) << "record " << i << " outside the range moved";
           continue;
         }
-        ASSERT_EQ(is_marked[id], i < begin + expected_count) << "record " << i << " (ray " << id << ") on the wrong side";
+        ASSERT_EQ(is_marked[id], i < begin + expected_count)
+            << "record " << i << " (ray " << id << ") on the wrong side";
         seen.push_back(id);
       }
       std::sort(seen.begin(), seen.end());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <ostream>
@@ -30,10 +31,10 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 const char* const kDacrtMethods[] = {"afra", "ours"};
 
 /// Traces with naive, then checks that afra and ours return exactly the same hits. Returns naive's hits.
-HitStream trace_and_compare(const TriangleMesh& mesh, const RayStream& rays, const TracerOptions& options = {}) {
+HitStream trace_and_compare(const TriangleMesh& mesh, const RayStream& rays) {
   const HitStream expected = trace_with("naive", mesh, rays);
   for (const char* method : kDacrtMethods) {
-    const HitComparison c = compare_hits(expected, trace_with(method, mesh, rays, options));
+    const HitComparison c = compare_hits(expected, trace_with(method, mesh, rays));
     EXPECT_EQ(c.mismatches, 0u) << method << " differs from naive on " << c.mismatches << " of " << c.rays
                                 << " rays; first: " << c.first_mismatch;
   }
@@ -87,7 +88,8 @@ TriangleMesh tiled_square(int a, float coord, int cells) {
   TriangleMesh mesh;
   for (int j = 0; j <= cells; ++j) {
     for (int i = 0; i <= cells; ++i) {
-      mesh.positions.push_back(on_axes(a, coord, -1.f + 2.f * float(i) / float(cells), -1.f + 2.f * float(j) / float(cells)));
+      const float u = -1.f + 2.f * float(i) / float(cells), v = -1.f + 2.f * float(j) / float(cells);
+      mesh.positions.push_back(on_axes(a, coord, u, v));
     }
   }
   const auto index = [cells](int i, int j) { return uint32_t(j * (cells + 1) + i); };
@@ -157,7 +159,8 @@ TEST(RobustAxisAligned, SignedZeroDirectionsOnATiledSquare) {
     const HitStream hits = trace_and_compare(tiled_square(a, 0.25f, 8), rays);
     Violations inside(rays, hits), outside(rays, hits);
     for (size_t i = 0; i < rays.size(); ++i) {
-      if (where[i] == Where::inside) inside.check(hits.hit(i) && hits.t[i] == expected_t[i], i, "a hit at t " + std::to_string(expected_t[i]));
+      const std::string expected = "a hit at t " + std::to_string(expected_t[i]);
+      if (where[i] == Where::inside) inside.check(hits.hit(i) && hits.t[i] == expected_t[i], i, expected);
       if (where[i] == Where::outside) outside.check(!hits.hit(i), i, "a miss");
     }
     EXPECT_EQ(inside.count(), 0u) << inside.report();
@@ -177,7 +180,8 @@ TEST(RobustAxisAligned, SignedZeroDirectionsOnATiledSquaresBorderHit) {
     const HitStream hits = trace_and_compare(tiled_square(a, 0.25f, 8), rays);
     Violations border(rays, hits);
     for (size_t i = 0; i < rays.size(); ++i) {
-      if (where[i] == Where::border) border.check(hits.hit(i) && hits.t[i] == expected_t[i], i, "a hit at t " + std::to_string(expected_t[i]));
+      const std::string expected = "a hit at t " + std::to_string(expected_t[i]);
+      if (where[i] == Where::border) border.check(hits.hit(i) && hits.t[i] == expected_t[i], i, expected);
     }
     EXPECT_EQ(border.count(), 0u) << border.report();
   }
@@ -629,7 +633,8 @@ TEST(RobustDegenerate, SoupWithDegenerateTrianglesMixedIn) {
     if (!hits.hit(i)) continue;
     ++hit_count;
     if (!is_degenerate[hits.prim[i]]) continue;
-    (degenerate_kind(mesh, hits.prim[i]) == "collinear" ? collinear : point_or_two_equal).check(false, i, "no hit on a degenerate triangle");
+    Violations& kind = degenerate_kind(mesh, hits.prim[i]) == "collinear" ? collinear : point_or_two_equal;
+    kind.check(false, i, "no hit on a degenerate triangle");
   }
   EXPECT_EQ(nan_t.count(), 0u) << nan_t.report();
   EXPECT_EQ(point_or_two_equal.count(), 0u) << point_or_two_equal.report();
@@ -730,19 +735,21 @@ DepthCase huge_among_tiny() {
   return c;
 }
 
-/// 120 triangles perpendicular to x at x = 2^-i: each binning step over the centroids' range separates only the
-/// few largest, so without the median fallback the recursion would be as deep as the triangle count.
+/// 120 copies of one triangle perpendicular to x, at x = 2^-i: the centroids differ only in x, and each binning
+/// step over their range separates only the few largest (16 bins span 4 powers of two), so without the median
+/// fallback the recursion would be about a quarter as deep as the triangle count.
 DepthCase exponential_centroids() {
   DepthCase c{"exponential_centroids", {}, {}};
   std::mt19937_64 rng(73);
   std::uniform_real_distribution<float> jitter(-0.05f, 0.05f), lateral(-0.2f, 0.2f);
   for (int i = 0; i < 120; ++i) {
     const float x = std::ldexp(1.f, -i);
-    c.mesh.add_triangle({x, -0.3f + jitter(rng), -0.3f}, {x, 0.3f, -0.1f + jitter(rng)}, {x, jitter(rng), 0.3f});
+    c.mesh.add_triangle({x, -0.3f, -0.3f}, {x, 0.3f, -0.1f}, {x, 0.f, 0.3f});
   }
   for (int i = 0; i < 4096; ++i) {
     const float along = i % 2 ? 1.f : -1.f;  // from below x = 0 towards +x, and from x = 2 towards -x
-    c.rays.push_back({along > 0 ? -1.f : 2.f, lateral(rng), lateral(rng)}, {along, 0.01f * jitter(rng), 0.01f * jitter(rng)});
+    const Vec3f o{along > 0 ? -1.f : 2.f, lateral(rng), lateral(rng)};
+    c.rays.push_back(o, {along, 0.01f * jitter(rng), 0.01f * jitter(rng)});
   }
   return c;
 }

@@ -124,6 +124,19 @@ void expect_all_hit_near_target(const RayStream& rays, const HitStream& hits, fl
   EXPECT_EQ(far, 0u) << what << ": " << far << " rays hit far from their target; first: " << first;
 }
 
+/// Shadow rays see the same watertightness: every ray is occluded, for naive and both DACRT methods.
+void expect_all_occluded(const TriangleMesh& mesh, const RayStream& rays) {
+  for (const char* method : {"naive", "afra", "ours"}) {
+    auto tracer = make_tracer(method);
+    tracer->set_scene(mesh);
+    OcclusionStream occluded;
+    tracer->trace_any(rays, occluded);
+    ASSERT_EQ(occluded.size(), rays.size()) << method;
+    const size_t open = size_t(std::count(occluded.begin(), occluded.end(), 0));
+    EXPECT_EQ(open, 0u) << method << ": " << open << " of " << rays.size() << " shadow rays pass through";
+  }
+}
+
 class WatertightClosedMesh : public ::testing::TestWithParam<Placement> {};
 
 // From points inside, aimed at every vertex and at points on every edge: no ray may leave the mesh unhit.
@@ -148,6 +161,7 @@ TEST_P(WatertightClosedMesh, RaysFromInsideThroughVerticesAndEdgesAllHit) {
     }
     const HitStream hits = trace_and_compare(mesh, rays);
     expect_all_hit_near_target(rays, hits, 0.05f, "rays from inside");
+    expect_all_occluded(mesh, rays);
   }
 }
 

@@ -18,7 +18,7 @@ namespace dacrt {
 /// watertight test derives its shear from it (kernels_impl.h), so the records need no copy of d.
 struct RayArrays {
   float *ox, *oy, *oz;
-  float *ix, *iy, *iz;  ///< 1/d with zeros replaced by +-FLT_MAX, so no box test meets 0 * inf
+  float *ix, *iy, *iz;  ///< 1/d; +-inf for a zero component (the slab test never multiplies it by 0)
   float* tmin;
   float* thit;
   uint32_t* prim;       ///< closest (or any) hit so far, HitStream::kNoHit when none

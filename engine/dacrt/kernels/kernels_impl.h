@@ -20,21 +20,26 @@ struct KernelsFor {
   using M = typename S::M;
   static constexpr int W = S::width;
 
-  /// Slab test of the live segment [tmin, thit] against a box (DACRT-NOTES §6.2). The reciprocals are finite
-  /// (zero-fixed), so no lane computes 0 * inf; the resulting interval is widened by kSlabWidening relative on
-  /// both ends (pbrt-v4 widens the far end by 1 + 2 gamma(3); we widen more and both ends, which only lets a
-  /// few more rays through). `entry` receives the unwidened entry distance for Nabata's n_L / n_R.
+  /// Slab test of the live segment [tmin, thit] against a box (DACRT-NOTES §6.2), inclusive. Each plane's offset
+  /// b - o is moved outward by FLT_MIN before the multiplication by 1/d: an origin exactly on a plane then
+  /// counts as just inside, so a zero direction component (1/d = +-inf) gives an unbounded slab instead of
+  /// 0 * inf = NaN or a slab that ends at t = 0, and every other offset (0 or at least a float's spacing, being
+  /// a difference of floats) is unchanged or padded by less than an ulp. The interval is then widened by
+  /// kSlabWidening on both ends (pbrt-v4 widens the far end by 1 + 2 gamma(3); we widen more, and both ends,
+  /// which only lets a few more rays through). `entry` receives the unwidened entry distance (Nabata's n_L/n_R).
   static M slab(const FilterBox& b, F ox, F oy, F oz, F ix, F iy, F iz, F tmin, F thit, F* entry) {
-    F t0 = S::mul(S::sub(S::broadcast(b.lo[0]), ox), ix);
-    F t1 = S::mul(S::sub(S::broadcast(b.hi[0]), ox), ix);
+    const F below = S::broadcast(-std::numeric_limits<float>::min());
+    const F above = S::broadcast(std::numeric_limits<float>::min());
+    F t0 = S::mul(S::add(S::sub(S::broadcast(b.lo[0]), ox), below), ix);
+    F t1 = S::mul(S::add(S::sub(S::broadcast(b.hi[0]), ox), above), ix);
     F tn = S::max(S::min(t0, t1), tmin);
     F tf = S::min(S::max(t0, t1), thit);
-    t0 = S::mul(S::sub(S::broadcast(b.lo[1]), oy), iy);
-    t1 = S::mul(S::sub(S::broadcast(b.hi[1]), oy), iy);
+    t0 = S::mul(S::add(S::sub(S::broadcast(b.lo[1]), oy), below), iy);
+    t1 = S::mul(S::add(S::sub(S::broadcast(b.hi[1]), oy), above), iy);
     tn = S::max(S::min(t0, t1), tn);
     tf = S::min(S::max(t0, t1), tf);
-    t0 = S::mul(S::sub(S::broadcast(b.lo[2]), oz), iz);
-    t1 = S::mul(S::sub(S::broadcast(b.hi[2]), oz), iz);
+    t0 = S::mul(S::add(S::sub(S::broadcast(b.lo[2]), oz), below), iz);
+    t1 = S::mul(S::add(S::sub(S::broadcast(b.hi[2]), oz), above), iz);
     tn = S::max(S::min(t0, t1), tn);
     tf = S::min(S::max(t0, t1), tf);
     if (entry) *entry = tn;
@@ -98,12 +103,9 @@ struct KernelsFor {
       perm.is_y = S::mandnot(S::lt(ay, az), perm.is_x);
       const F Iz = perm.z(ix, iy, iz), Ix = perm.x(ix, iy, iz), Iy = perm.y(ix, iy, iz);
       const F Oz = perm.z(ox, oy, oz), Ox = perm.x(ox, oy, oz), Oy = perm.y(ox, oy, oz);
-      // A zero direction component became +-FLT_MAX (safe_reciprocal): its shear must be exactly 0, as dx/dz
-      // would be, not a denormal that tilts a ray lying in an axis-aligned plane out of it.
-      const F max_float = S::broadcast(std::numeric_limits<float>::max());
-      const F Sx = S::select(S::eq(S::abs(Ix), max_float), zero, S::div(Iz, Ix));
-      const F Sy = S::select(S::eq(S::abs(Iy), max_float), zero, S::div(Iz, Iy));
-      const F Sz = Iz;
+      // A zero direction component has 1/d = +-inf, so its shear Iz / Ix is exactly +-0, as dx/dz would be: a ray
+      // lying in an axis-aligned plane stays in it.
+      const F Sx = S::div(Iz, Ix), Sy = S::div(Iz, Iy), Sz = Iz;
 
       for (size_t j = 0; j < tri_count; ++j) {
         const uint32_t tri = tri_ids[j];
