@@ -67,6 +67,7 @@ std::string bench_usage() {
       "usage: dacrt-bench [--scene FILE.glb|FILE.gltf|NAME]... [--sizes 512,1024,2048,4096] [--spp 4]\n"
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
       "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
+      "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
       "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable;\n"
@@ -83,6 +84,9 @@ std::string bench_usage() {
       "  --seed S     seed of the pixel jitter and the diffuse bounces (default 1)\n"
       "  --repeat N   trace each stream N times and report the fastest (default 1)\n"
       "  --isa I      SIMD kernels of the DACRT methods (default auto)\n"
+      "  --bins K, --leaf-rays N, --leaf-triangles N\n"
+      "               DACRT parameters shared by afra and ours (defaults 16, 8, 8: see dacrt_config.h)\n"
+      "  --chunks-per-thread N  with --threads > 1, the DACRT stream is cut into threads * N pieces\n"
       "Exit status: 0 on success, 2 for bad arguments, 1 for other errors, 3 when two DACRT methods\n"
       "disagree on some ray's closest hit (the results are still printed and written).\n";
 }
@@ -150,6 +154,14 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       o.repeat = parse_integer(option, take_value(), 1, 1000);
     } else if (option == "--isa") {
       o.isa = parse_isa(take_value());
+    } else if (option == "--chunks-per-thread") {
+      o.chunks_per_thread = parse_integer(option, take_value(), 1, 1024);
+    } else if (option == "--bins") {
+      o.dacrt.bin_count = parse_integer(option, take_value(), 2, 64);
+    } else if (option == "--leaf-rays") {
+      o.dacrt.leaf_max_rays = parse_integer(option, take_value(), 1, 1 << 20);
+    } else if (option == "--leaf-triangles") {
+      o.dacrt.leaf_max_triangles = parse_integer(option, take_value(), 2, 1 << 20);
     } else if (option.starts_with("-")) {
       throw std::invalid_argument("unknown option '" + option + "'");
     } else {

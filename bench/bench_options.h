@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "dacrt/dacrt_config.h"
 #include <vector>
 
 #include "trace/tracer.h"
@@ -16,11 +18,13 @@ struct BenchOptions {
   std::vector<std::string> kinds{"primary"};          ///< primary, secondary (mirror), diffuse
   std::vector<std::string> methods{"afra", "ours", "embree"};
   int threads = 1;
+  int chunks_per_thread = TracerOptions{}.chunks_per_thread;  ///< DACRT stream pieces per thread (threads > 1)
   bool ablation = false;                              ///< also run `ours` with each mechanism off in turn
   std::string json_path;                              ///< empty: no JSON
   uint64_t seed = 1;
   int repeat = 1;                                     ///< runs per trace; the minimum time is reported
   KernelIsa isa = KernelIsa::automatic;
+  DacrtConfig dacrt;                                  ///< shared parameters of afra and ours (--bins, --leaf-*)
   bool help = false;
 };
 

@@ -87,6 +87,8 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
   TracerOptions tracer_options;
   tracer_options.threads = options.threads;
   tracer_options.isa = options.isa;
+  tracer_options.dacrt = options.dacrt;
+  tracer_options.chunks_per_thread = options.chunks_per_thread;
   const std::string reference = reference_method(options.methods);
   // The reference runs first on every stream, so every other method is compared as soon as it finishes.
   std::vector<std::string> order{reference};

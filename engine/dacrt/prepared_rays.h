@@ -11,9 +11,11 @@
 
 namespace dacrt {
 
+/// A tracer keeps its PreparedRays between calls, so that a stream of the same size reuses the records.
 class PreparedRays {
  public:
-  /// Validates `rays` (throws RayError) and fills the records in stream order, on `threads` threads.
+  /// Validates `rays` (throws RayError naming the first bad ray, as validate_rays does) and fills the records in
+  /// stream order, on `threads` threads.
   void prepare(const RayStream& rays, int threads);
   const RayArrays& arrays() const { return arrays_; }
   size_t size() const { return size_; }
@@ -23,8 +25,6 @@ class PreparedRays {
   void write_hits(HitStream& hits, int threads) const;
   /// Writes 1 for each ray whose record found any hit (trace_any).
   void write_occlusion(OcclusionStream& occluded, int threads) const;
-  /// Releases the records (the tracer keeps them between calls otherwise, to avoid reallocating).
-  void release();
 
  private:
   std::vector<float> ox_, oy_, oz_, ix_, iy_, iz_, tmin_, thit_;

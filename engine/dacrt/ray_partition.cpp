@@ -1,24 +1,17 @@
 #include "dacrt/ray_partition.h"
 
-#include <algorithm>
 #include <utility>
 
 namespace dacrt {
 namespace {
 
-// Misplaced pairs are collected in batches and then swapped one array at a time: ten tight loops over two
-// streams each keep the hardware prefetchers on track, where swapping whole records touched twenty streams.
-constexpr int kSwapBatch = 2048;
-
-template <class T>
-void swap_pairs(T* values, const uint32_t* left, const uint32_t* right, int count) {
-  for (int k = 0; k < count; ++k) std::swap(values[left[k]], values[right[k]]);
-}
-
-void swap_records(const RayArrays& r, size_t begin, const uint32_t* left, const uint32_t* right, int count) {
-  for (float* a : {r.ox, r.oy, r.oz, r.ix, r.iy, r.iz, r.tmin, r.thit}) swap_pairs(a + begin, left, right, count);
-  swap_pairs(r.prim + begin, left, right, count);
-  swap_pairs(r.ray + begin, left, right, count);
+// One swap moves a whole 40-byte record. (Batching the pairs and swapping one array at a time measured 25%
+// slower on hall 1024^2 primary rays.)
+void swap_records(const RayArrays& r, size_t a, size_t b) {
+  std::swap(r.ox[a], r.ox[b]); std::swap(r.oy[a], r.oy[b]); std::swap(r.oz[a], r.oz[b]);
+  std::swap(r.ix[a], r.ix[b]); std::swap(r.iy[a], r.iy[b]); std::swap(r.iz[a], r.iz[b]);
+  std::swap(r.tmin[a], r.tmin[b]); std::swap(r.thit[a], r.thit[b]);
+  std::swap(r.prim[a], r.prim[b]); std::swap(r.ray[a], r.ray[b]);
 }
 
 /// The first index >= i and < end whose bit is clear, or end.
@@ -49,21 +42,14 @@ size_t previous_inside_end(const uint64_t* bits, size_t j, size_t begin) {
 }  // namespace
 
 size_t partition_rays(const RayArrays& rays, size_t begin, size_t n, const uint64_t* inside) {
-  uint32_t left[kSwapBatch], right[kSwapBatch];
   size_t i = 0, j = n;
   for (;;) {
-    int count = 0;
-    bool done = false;
-    while (count < kSwapBatch) {
-      i = next_outside(inside, i, j);
-      j = previous_inside_end(inside, j, i);
-      if (i >= j) { done = true; break; }
-      left[count] = uint32_t(i++);   // outside, belongs after the split
-      right[count] = uint32_t(--j);  // inside, belongs before it
-      ++count;
-    }
-    swap_records(rays, begin, left, right, count);
-    if (done) return i;
+    i = next_outside(inside, i, j);
+    j = previous_inside_end(inside, j, i);
+    if (i >= j) return i;
+    swap_records(rays, begin + i, begin + j - 1);  // i is outside, j - 1 inside: exchange them
+    ++i;
+    --j;
   }
 }
 
