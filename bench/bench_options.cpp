@@ -68,6 +68,7 @@ std::string bench_usage() {
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
       "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
+      "                   [--double-miss right|neither]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
       "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable;\n"
@@ -87,6 +88,8 @@ std::string bench_usage() {
       "  --bins K, --leaf-rays N, --leaf-triangles N\n"
       "               DACRT parameters shared by afra and ours (defaults 16, 8, 8: see dacrt_config.h)\n"
       "  --chunks-per-thread N  with --threads > 1, the DACRT stream is cut into threads * N pieces\n"
+      "  --double-miss M  where ours counts a sample that misses both candidate boxes: right (Nabata et al.\n"
+      "               Algorithm 2, default) or neither\n"
       "Exit status: 0 on success, 2 for bad arguments, 1 for other errors, 3 when two DACRT methods\n"
       "disagree on some ray's closest hit (the results are still printed and written).\n";
 }
@@ -156,6 +159,10 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       o.isa = parse_isa(take_value());
     } else if (option == "--chunks-per-thread") {
       o.chunks_per_thread = parse_integer(option, take_value(), 1, 1024);
+    } else if (option == "--double-miss") {
+      const std::string v = take_value();
+      if (v != "right" && v != "neither") throw std::invalid_argument("--double-miss: expected right or neither, got '" + v + "'");
+      o.dacrt.double_miss_counts_right = v == "right";
     } else if (option == "--bins") {
       o.dacrt.bin_count = parse_integer(option, take_value(), 2, 64);
     } else if (option == "--leaf-rays") {

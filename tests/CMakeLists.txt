@@ -5,7 +5,7 @@ add_executable(dacrt_tests ${DACRT_TEST_SOURCES}
   support/test_scenes.cpp
 )
 target_include_directories(dacrt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dacrt_tests PRIVATE dacrt::engine GTest::gtest GTest::gtest_main)
+target_link_libraries(dacrt_tests PRIVATE dacrt::engine nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # Real scanned scenes live in ../shared/scenes beside the clone; tests that need them skip when it is absent.
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 #include <mutex>
+#include <string>
 
 namespace dacrt {
 namespace {
@@ -17,6 +19,9 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
   const size_t n = rays.size();
   for (const auto* v : {&rays.oy, &rays.oz, &rays.dx, &rays.dy, &rays.dz, &rays.tmin, &rays.tmax}) {
     if (v->size() != n) throw RayError("ray stream components have different lengths");
+  }
+  if (n >= size_t(std::numeric_limits<uint32_t>::max())) {
+    throw RayError("a ray stream holds at most 2^32 - 2 rays, this one " + std::to_string(n));
   }
   size_ = n;
   for (auto* v : {&ox_, &oy_, &oz_, &ix_, &iy_, &iz_, &tmin_, &thit_}) v->resize(n + kPadding, 0.f);
