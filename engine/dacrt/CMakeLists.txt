@@ -4,6 +4,7 @@ add_library(dacrt_dacrt STATIC
   dacrt_recursion.cpp
   dacrt_tracer.cpp
   node_split.cpp
+  huge_page_buffer.cpp
   prepared_rays.cpp
   ray_sampler.cpp
   triangle_binning.cpp

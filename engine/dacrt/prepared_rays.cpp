@@ -24,9 +24,20 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
     throw RayError("a ray stream holds at most 2^32 - 2 rays, this one " + std::to_string(n));
   }
   size_ = n;
-  for (auto* v : {&ox_, &oy_, &oz_, &ix_, &iy_, &iz_, &tmin_, &thit_}) v->resize(n + kPadding, 0.f);
-  prim_.resize(n + kPadding, HitStream::kNoHit);
-  ray_.resize(n + kPadding, 0);
+  // Ten arrays of n + kPadding 4-byte values, each starting on a cache line.
+  const size_t stride = (n + kPadding + 15) / 16 * 16;
+  records_.reserve(10 * stride * sizeof(float));
+  float* base = static_cast<float*>(records_.data());
+  uint32_t* base_u = static_cast<uint32_t*>(records_.data());
+  arrays_ = RayArrays{base,              base + stride,     base + 2 * stride, base + 3 * stride,
+                      base + 4 * stride, base + 5 * stride, base + 6 * stride, base + 7 * stride,
+                      base_u + 8 * stride, base_u + 9 * stride};
+  const RayArrays& r = arrays_;
+  for (size_t i = n; i < n + kPadding; ++i) {  // the padding the kernels may load: harmless values
+    r.ox[i] = r.oy[i] = r.oz[i] = r.ix[i] = r.iy[i] = r.iz[i] = r.tmin[i] = r.thit[i] = 0.f;
+    r.prim[i] = HitStream::kNoHit;
+    r.ray[i] = 0;
+  }
   std::mutex mutex;
   max_abs_origin_ = 0.f;
   bool any_bad = false;
@@ -37,14 +48,14 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
     bool bad = false;
     for (size_t i = begin; i < end; ++i) {
       const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
-      ox_[i] = rays.ox[i]; oy_[i] = rays.oy[i]; oz_[i] = rays.oz[i];
-      ix_[i] = safe_reciprocal(dx);
-      iy_[i] = safe_reciprocal(dy);
-      iz_[i] = safe_reciprocal(dz);
-      tmin_[i] = rays.tmin[i];
-      thit_[i] = rays.tmax[i];
-      prim_[i] = HitStream::kNoHit;
-      ray_[i] = static_cast<uint32_t>(i);
+      r.ox[i] = rays.ox[i]; r.oy[i] = rays.oy[i]; r.oz[i] = rays.oz[i];
+      r.ix[i] = safe_reciprocal(dx);
+      r.iy[i] = safe_reciprocal(dy);
+      r.iz[i] = safe_reciprocal(dz);
+      r.tmin[i] = rays.tmin[i];
+      r.thit[i] = rays.tmax[i];
+      r.prim[i] = HitStream::kNoHit;
+      r.ray[i] = static_cast<uint32_t>(i);
       const float origin_max = max_abs_component(rays.origin(i));
       local_max = std::max(local_max, origin_max);
       // x - x is 0 for a finite x and NaN for inf or NaN (fmax-based maxima would skip a NaN).
@@ -58,16 +69,14 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
     any_bad |= bad;
   });
   if (any_bad) validate_rays(rays);
-  arrays_ = RayArrays{ox_.data(), oy_.data(), oz_.data(), ix_.data(),   iy_.data(),
-                      iz_.data(), tmin_.data(), thit_.data(), prim_.data(), ray_.data()};
 }
 
 void PreparedRays::write_hits(HitStream& hits, int threads) const {
   hits.resize(size_);
   for_blocks(size_, threads, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
-      hits.t[ray_[i]] = thit_[i];
-      hits.prim[ray_[i]] = prim_[i];
+      hits.t[arrays_.ray[i]] = arrays_.thit[i];
+      hits.prim[arrays_.ray[i]] = arrays_.prim[i];
     }
   });
 }
@@ -75,7 +84,7 @@ void PreparedRays::write_hits(HitStream& hits, int threads) const {
 void PreparedRays::write_occlusion(OcclusionStream& occluded, int threads) const {
   occluded.resize(size_);
   for_blocks(size_, threads, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) occluded[ray_[i]] = prim_[i] != HitStream::kNoHit;
+    for (size_t i = begin; i < end; ++i) occluded[arrays_.ray[i]] = arrays_.prim[i] != HitStream::kNoHit;
   });
 }
 

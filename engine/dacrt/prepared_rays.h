@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dacrt/huge_page_buffer.h"
 #include "dacrt/kernels/kernel_table.h"
 #include "rays/ray_stream.h"
 
@@ -27,8 +28,7 @@ class PreparedRays {
   void write_occlusion(OcclusionStream& occluded, int threads) const;
 
  private:
-  std::vector<float> ox_, oy_, oz_, ix_, iy_, iz_, tmin_, thit_;
-  std::vector<uint32_t> prim_, ray_;
+  HugePageBuffer records_;  ///< the ten arrays of RayArrays, one after the other
   RayArrays arrays_{};
   size_t size_ = 0;
   float max_abs_origin_ = 0.f;
