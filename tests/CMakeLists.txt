@@ -11,3 +11,6 @@ target_compile_definitions(dacrt_tests PRIVATE
   DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")
 include(GoogleTest)
 gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
+if(TARGET dacrt_render)  # DEV-GATE
+  target_link_libraries(dacrt_tests PRIVATE dacrt::render)
+endif()

@@ -1,0 +1,60 @@
+#pragma once
+// Reading and writing images through OpenImageIO (the only includer of it is image_io.cpp).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "image/image.h"
+
+namespace dacrt {
+
+/// Reads any format OpenImageIO knows (PNG, JPEG, EXR, HDR, ...) into RGBA float: 8/16-bit values scaled to
+/// [0, 1] as stored (no colour-space conversion), 1-3 channel images expanded (grey to rgb, alpha 1).
+/// Throws ImageError naming the file and OpenImageIO's reason.
+ImageRGBA read_image(const std::string& path);
+/// The same from bytes in memory (an image embedded in a .glb or a data URI); `name` is used in errors and
+/// to guess the format.
+ImageRGBA read_image_from_memory(const void* data, size_t size, const std::string& name);
+
+/// Attributes written into an EXR header. Our own go under the "dacrt/" namespace (dacrt/method, dacrt/spp...).
+struct ImageMetadata {
+  std::vector<std::pair<std::string, std::string>> strings;
+  std::vector<std::pair<std::string, int>> ints;
+  std::vector<std::pair<std::string, float>> floats;
+};
+
+/// An extra image stored as more channels of the same EXR, named as EXR viewers expect:
+/// {"albedo", {"R","G","B"}} becomes albedo.R, albedo.G, albedo.B; {"N", {"X","Y","Z"}}; {"", {"Z"}} is Z.
+struct ExrLayer {
+  std::string name;
+  std::vector<std::string> channels;  ///< taken from the first channels.size() floats of each pixel
+  const ImageRGBA* image = nullptr;   ///< same size as the colour image
+};
+
+/// Writes RGBA float (half=false: 32-bit float channels) plus the layers and the metadata. Atomic: a temporary
+/// file in the same folder, then rename. Throws ImageError.
+void write_exr(const std::string& path, const ImageRGBA& color, const std::vector<ExrLayer>& layers,
+               const ImageMetadata& metadata);
+
+/// A tone-mapped 8-bit sRGB PNG of linear radiance: exposure in stops, then x / (1 + x) per channel
+/// (Reinhard), then the sRGB transfer curve. Atomic like write_exr.
+void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops = 0.f);
+
+/// Reads back an EXR's attributes (for tests and for --reference checks): every string, int and float attribute.
+ImageMetadata read_image_metadata(const std::string& path);
+
+/// The error of `image` against `reference` over RGB: root mean squared error, relative MSE (mean of
+/// (x - r)^2 / (r^2 + 0.01), as in the denoising literature) and PSNR in dB with peak 1. Throws ImageError when
+/// the sizes differ.
+struct ImageDifference {
+  double rmse = 0, relative_mse = 0, psnr_db = 0;
+};
+ImageDifference compare_images(const ImageRGBA& image, const ImageRGBA& reference);
+
+/// Count of pixels with a NaN or infinite channel.
+size_t count_nonfinite_pixels(const ImageRGBA& image);
+
+}  // namespace dacrt

@@ -1,0 +1,42 @@
+#pragma once
+// What a render job asks for. The CLI (dacrt-render) and the service both fill this and call render().
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "dacrt/dacrt_config.h"
+#include "math/vec3.h"
+
+namespace dacrt {
+
+struct RenderSettings {
+  int width = 512;
+  int height = 512;
+  int spp = 16;
+  int bounces = 4;              ///< maximum path depth: 0 = direct view of emitters and the environment only
+  std::string method = "ours";  ///< afra | ours | embree (naive for tiny test scenes)
+  uint64_t seed = 1;
+  int threads = 1;
+  int camera = -1;              ///< index into RenderScene::cameras; -1: the first, or a default framing camera
+  Vec3f environment{0.f, 0.f, 0.f};  ///< constant environment radiance (linear RGB)
+  std::string environment_map;  ///< optional equirectangular image (EXR/HDR/PNG), multiplied by `environment`
+                                ///< when that is non-zero, else used as is
+  bool aovs = false;            ///< also produce albedo, normal and depth
+  bool force_all_effects = false;  ///< build every stage even where the scene analysis says it is not needed
+  DacrtConfig dacrt;            ///< parameters of afra / ours
+};
+
+/// Where a render is: the phase names "trace" and "shade", with bounce and overall fraction in [0, 1].
+struct RenderProgress {
+  double fraction = 0.0;
+  int bounce = 0;
+  std::string phase;
+};
+
+/// Called from the rendering thread at every phase change; return false to cancel (render() then throws
+/// RenderCancelled within one phase).
+using ProgressCallback = std::function<bool(const RenderProgress&)>;
+
+}  // namespace dacrt

@@ -1,0 +1,32 @@
+#pragma once
+// The wavefront path tracer over DACRT ray streams: each bounce traces the stream of all live paths at once
+// with the chosen method (closest hit), then all shadow rays of that bounce (any hit). Same scene, settings and
+// seed give the same image bit for bit, for every method whose hits are identical (afra, ours, naive).
+
+#include <stdexcept>
+
+#include "image/image.h"
+#include "render/render_settings.h"
+#include "render/render_statistics.h"
+#include "scene/render_scene.h"
+
+namespace dacrt {
+
+class RenderCancelled : public std::runtime_error {
+ public:
+  RenderCancelled() : std::runtime_error("render cancelled") {}
+};
+
+struct RenderResult {
+  ImageRGBA color;   ///< linear radiance, alpha = 1 where a camera ray hit geometry (else 0), averaged over spp
+  ImageRGBA albedo;  ///< with settings.aovs: first-hit base colour (rgb), else empty
+  ImageRGBA normal;  ///< with settings.aovs: first-hit shading normal (xyz), world space
+  ImageRGBA depth;   ///< with settings.aovs: first-hit distance in r (inf where nothing was hit)
+  RenderStatistics statistics;
+};
+
+/// Throws std::invalid_argument for bad settings (naming the field), SceneError for an unusable scene,
+/// RenderCancelled when `progress` returns false.
+RenderResult render(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress = {});
+
+}  // namespace dacrt
