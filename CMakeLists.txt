@@ -22,15 +22,14 @@ find_package(embree 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 # Bit-identical results across ISAs and between DACRT and the brute-force oracle need the same IEEE operations
 # everywhere: no fused multiply-add contraction, no fast-math.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
 add_subdirectory(engine)
-if(EXISTS ${CMAKE_SOURCE_DIR}/cli/dacrt_render_main.cpp)  # DEV-GATE
-  add_subdirectory(cli)
-endif()
+add_subdirectory(cli)
 if(DACRT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,5 +1,23 @@
 # dacrt-render: the command-line renderer (the service calls the same render()).
+# Everything but main() is a library, so the tests can check option parsing and hashing without a process.
+add_library(dacrt_cli STATIC
+  render_options.cpp
+  render_command.cpp
+  render_output.cpp
+  progress_bar.cpp
+  interrupt.cpp
+  scene_hash.cpp
+  sha256.cpp
+  sweep.cpp
+  sweep_report.cpp
+)
+# Headers are included as "cli/...", beside the engine's own include root.
+target_include_directories(dacrt_cli PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(dacrt_cli PUBLIC dacrt::render PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_compile_definitions(dacrt_cli PRIVATE DACRT_VERSION="${PROJECT_VERSION}")
+add_library(dacrt::cli ALIAS dacrt_cli)
+
 add_executable(dacrt-render
   dacrt_render_main.cpp
 )
-target_link_libraries(dacrt-render PRIVATE dacrt::render nlohmann_json::nlohmann_json)
+target_link_libraries(dacrt-render PRIVATE dacrt::cli)

@@ -7,14 +7,10 @@ target_include_directories(dacrt_math INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(dacrt::math ALIAS dacrt_math)
 
 add_subdirectory(simd)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/image/image_io.cpp)  # DEV-GATE: removed once the renderer lands
-  add_subdirectory(image)
-endif()
+add_subdirectory(image)
 add_subdirectory(scene)
 add_subdirectory(rays)
 add_subdirectory(dacrt)
 add_subdirectory(embree_ref)
 add_subdirectory(trace)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/renderer.cpp)  # DEV-GATE
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libtbb-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev
-  libopenimageio-dev openimageio-tools
+  libopenimageio-dev openimageio-tools libssl-dev
 )
 
 missing=()

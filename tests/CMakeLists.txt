@@ -11,6 +11,10 @@ target_compile_definitions(dacrt_tests PRIVATE
   DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")
 include(GoogleTest)
 gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
-if(TARGET dacrt_render)  # DEV-GATE
-  target_link_libraries(dacrt_tests PRIVATE dacrt::render)
-endif()
+# tests/cli runs the built program as a user would, and links its library for the in-process checks.
+target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli)
+add_dependencies(dacrt_tests dacrt-render)
+target_compile_definitions(dacrt_tests PRIVATE
+  DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"
+  DACRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  DACRT_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing images through OpenImageIO (the only includer of it is image_io.cpp).
+// Reading and writing images through OpenImageIO (only engine/image/*.cpp include it).
 
 #include <cstddef>
 #include <cstdint>
@@ -48,7 +48,7 @@ ImageMetadata read_image_metadata(const std::string& path);
 
 /// The error of `image` against `reference` over RGB: root mean squared error, relative MSE (mean of
 /// (x - r)^2 / (r^2 + 0.01), as in the denoising literature) and PSNR in dB with peak 1. Throws ImageError when
-/// the sizes differ.
+/// the sizes differ. Identical images give psnr_db = +infinity; a NaN in either image makes all three NaN.
 struct ImageDifference {
   double rmse = 0, relative_mse = 0, psnr_db = 0;
 };

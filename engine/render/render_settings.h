@@ -26,9 +26,15 @@ struct RenderSettings {
   bool aovs = false;            ///< also produce albedo, normal and depth
   bool force_all_effects = false;  ///< build every stage even where the scene analysis says it is not needed
   DacrtConfig dacrt;            ///< parameters of afra / ours
+  /// Paths traced together in one wave, a memory bound: about 140 bytes each while in flight, the tracer's working
+  /// records included (2.3 GiB for the default 2^24). The image does not depend on it: random numbers are keyed
+  /// per path and hits per ray.
+  uint64_t max_paths_per_wave = uint64_t(1) << 24;
 };
 
-/// Where a render is: the phase names "trace" and "shade", with bounce and overall fraction in [0, 1].
+/// Where a render is: the phase names "build" (the tracer's set_scene, fraction 0), then "trace" and "shade" per
+/// bounce of each wave, and "done" (fraction 1), with bounce and an overall fraction in [0, 1] that increases
+/// strictly from call to call.
 struct RenderProgress {
   double fraction = 0.0;
   int bounce = 0;

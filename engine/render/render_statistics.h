@@ -22,10 +22,15 @@ struct BounceStatistics {
   uint64_t primary_rays = 0;    ///< camera rays (bounce 0 only)
   uint64_t secondary_rays = 0;  ///< continuation rays: reflection, refraction, diffuse and glossy bounces
   uint64_t shadow_rays = 0;     ///< any-hit rays of next-event estimation
+  uint64_t refraction_rays = 0;    ///< of secondary_rays: continuations that refracted into or out of a
+                                   ///< transmissive material (0 whenever the scene is opaque)
+  uint64_t continuation_rays = 0;  ///< of secondary_rays: rays continued through alpha cut-outs in this bounce
   double trace_ms = 0;          ///< closest-hit plus shadow tracing
   double shade_ms = 0;          ///< everything else: ray generation, shading, sampling
-  TraceStats closest;           ///< counters of the closest-hit call (ray/box, ray/triangle, nodes, skips)
-  TraceStats shadow;            ///< counters of the any-hit call
+  TraceStats closest;           ///< counters of the closest-hit call (ray/box, ray/triangle, nodes, skips), summed
+                                ///< with the bounce's alpha-continuation calls and over waves (times too)
+  TraceStats shadow;            ///< counters of the any-hit call, plus the closest-hit re-traces of shadow rays
+                                ///< blocked by MASK/BLEND surfaces
 };
 
 struct RenderStatistics {
@@ -39,6 +44,10 @@ struct RenderStatistics {
   double rays_per_second = 0;   ///< rays / trace time
   uint64_t peak_rss_bytes = 0;
   uint64_t nonfinite_pixels = 0;  ///< NaN or Inf pixels in the image (must be 0)
+  uint64_t nonfinite_contributions = 0;  ///< path contributions dropped by the renderer's guard for being NaN or
+                                         ///< Inf before they reached a pixel (expected 0)
+  int max_depth = 0;              ///< bounces the effect analysis allowed (<= settings.bounces)
+  uint64_t waves = 0;             ///< how many waves of paths the render was split into (memory bound)
 };
 
 }  // namespace dacrt

@@ -19,9 +19,12 @@ class RenderCancelled : public std::runtime_error {
 
 struct RenderResult {
   ImageRGBA color;   ///< linear radiance, alpha = 1 where a camera ray hit geometry (else 0), averaged over spp
-  ImageRGBA albedo;  ///< with settings.aovs: first-hit base colour (rgb), else empty
-  ImageRGBA normal;  ///< with settings.aovs: first-hit shading normal (xyz), world space
-  ImageRGBA depth;   ///< with settings.aovs: first-hit distance in r (inf where nothing was hit)
+  ImageRGBA albedo;  ///< with settings.aovs: first-hit base colour (rgb), else empty; mean over all samples
+                     ///< (misses count 0, like the colour at silhouettes); alpha as in color
+  ImageRGBA normal;  ///< with settings.aovs: first-hit shading normal (xyz), world space, facing the camera;
+                     ///< mean over all samples (not renormalised)
+  ImageRGBA depth;   ///< with settings.aovs: first-hit distance in r (inf where nothing was hit), the mean over
+                     ///< the samples that hit
   RenderStatistics statistics;
 };
 

@@ -54,11 +54,8 @@ const char* type_name(int type) {
 
 [[noreturn]] void fail(const std::string& what, const std::string& problem) { throw SceneError(what + ": " + problem); }
 
-/// Checks that `count` elements of `element_size` bytes, `stride` bytes apart, starting `offset` bytes into
-/// buffer view `view_index`, lie inside the view and the view inside its buffer. Returns the first element.
-/// All comparisons are arranged so that no size_t product or sum can wrap.
-const unsigned char* locate(const tinygltf::Model& model, int view_index, size_t offset, size_t count,
-                            size_t element_size, size_t stride, const std::string& what) {
+/// The bufferView `view_index`, checked: in range, its buffer in range, and its bytes inside that buffer.
+const tinygltf::BufferView& checked_view(const tinygltf::Model& model, int view_index, const std::string& what) {
   if (view_index < 0 || static_cast<size_t>(view_index) >= model.bufferViews.size()) {
     std::ostringstream msg;
     msg << "bufferView " << view_index << " is out of range (the file has " << model.bufferViews.size()
@@ -79,6 +76,16 @@ const unsigned char* locate(const tinygltf::Model& model, int view_index, size_t
         << ") run past the end of buffer " << view.buffer << " (" << buffer_size << " bytes)";
     fail(view_what, msg.str());
   }
+  return view;
+}
+
+/// Checks that `count` elements of `element_size` bytes, `stride` bytes apart, starting `offset` bytes into
+/// buffer view `view_index`, lie inside the view and the view inside its buffer. Returns the first element.
+/// All comparisons are arranged so that no size_t product or sum can wrap.
+const unsigned char* locate(const tinygltf::Model& model, int view_index, size_t offset, size_t count,
+                            size_t element_size, size_t stride, const std::string& what) {
+  const tinygltf::BufferView& view = checked_view(model, view_index, what);
+  const std::string view_what = what + ", bufferView " + std::to_string(view_index);
   if (count == 0) return nullptr;
   // The last element ends at offset + (count - 1) stride + element_size, which must not pass byteLength.
   const size_t length = view.byteLength;
@@ -224,8 +231,32 @@ float decode_component(const unsigned char* p, int component_type, bool normaliz
       std::memcpy(&v, p, 2);
       return normalized ? float(v) / 65535.f : float(v);
     }
-    default: return 0.f;  // unreachable: read_positions refuses other types first
+    default: return 0.f;  // unreachable: the readers refuse other types first
   }
+}
+
+/// The checked layout of an accessor of `components`-vectors (VEC2 or VEC3) whose component type the caller
+/// has checked. Called before anything is allocated for the elements, so a huge count fails here first.
+AccessorLayout vector_layout(const tinygltf::Model& model, const tinygltf::Accessor& accessor, int components,
+                             const char* attribute, const std::string& what) {
+  const int expected_type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+  if (accessor.type != expected_type) {
+    fail(what, std::string(attribute) + " must be " + type_name(expected_type) + ", not " + type_name(accessor.type));
+  }
+  return layout_of(model, accessor, size_t(components) * component_size(accessor.componentType), what);
+}
+
+/// Calls store(element_index, values) with every element of the layout decoded to float.
+template <typename Store>
+void decode_vectors(const AccessorLayout& layout, const tinygltf::Accessor& accessor, int components, Store&& store) {
+  const int type = accessor.componentType;
+  const size_t size = component_size(type);
+  const bool normalized = accessor.normalized;
+  for_each_element(layout, [&](size_t i, const unsigned char* p) {
+    float v[3] = {0.f, 0.f, 0.f};
+    for (int c = 0; c < components; ++c) v[c] = decode_component(p + size_t(c) * size, type, normalized);
+    store(i, v);
+  });
 }
 
 }  // namespace
@@ -233,29 +264,64 @@ float decode_component(const unsigned char* p, int component_type, bool normaliz
 std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_index, const std::string& where) {
   const std::string what = check_accessor(model, accessor_index, where);
   const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
-  if (accessor.type != TINYGLTF_TYPE_VEC3) {
-    fail(what, std::string("POSITION must be VEC3, not ") + type_name(accessor.type));
-  }
   const int type = accessor.componentType;
   if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && type != TINYGLTF_COMPONENT_TYPE_BYTE &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_SHORT &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+    if (accessor.type != TINYGLTF_TYPE_VEC3) {
+      fail(what, std::string("POSITION must be VEC3, not ") + type_name(accessor.type));
+    }
     fail(what, std::string("POSITION components must be FLOAT (or a KHR_mesh_quantization 8- or 16-bit "
                            "integer), not ") + component_type_name(type));
   }
-  const size_t size = component_size(type);
-  const AccessorLayout layout = layout_of(model, accessor, 3 * size, what);
+  const AccessorLayout layout = vector_layout(model, accessor, 3, "POSITION", what);
   std::vector<Vec3f> positions(accessor.count);
-  if (type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-    for_each_element(layout, [&](size_t i, const unsigned char* p) { std::memcpy(&positions[i], p, 12); });
-  } else {
-    const bool normalized = accessor.normalized;
-    for_each_element(layout, [&](size_t i, const unsigned char* p) {
-      positions[i] = {decode_component(p, type, normalized), decode_component(p + size, type, normalized),
-                      decode_component(p + 2 * size, type, normalized)};
-    });
-  }
+  decode_vectors(layout, accessor, 3, [&](size_t i, const float* v) { positions[i] = {v[0], v[1], v[2]}; });
   return positions;
+}
+
+std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  const int type = accessor.componentType;
+  // Core glTF stores normals as FLOAT; KHR_mesh_quantization adds normalized BYTE and SHORT.
+  const bool quantized = (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT) &&
+                         accessor.normalized;
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !quantized) {
+    fail(what, std::string("NORMAL components must be FLOAT (or KHR_mesh_quantization's normalized BYTE or "
+                           "SHORT), not ") + (accessor.normalized ? "normalized " : "") + component_type_name(type));
+  }
+  const AccessorLayout layout = vector_layout(model, accessor, 3, "NORMAL", what);
+  std::vector<Vec3f> normals(accessor.count);
+  decode_vectors(layout, accessor, 3, [&](size_t i, const float* v) { normals[i] = {v[0], v[1], v[2]}; });
+  return normals;
+}
+
+std::vector<float> read_texcoords(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  const int type = accessor.componentType;
+  // Core glTF: FLOAT, normalized UNSIGNED_BYTE or UNSIGNED_SHORT; KHR_mesh_quantization adds the signed and
+  // the unnormalized 8- and 16-bit integers.
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && type != TINYGLTF_COMPONENT_TYPE_BYTE &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+    fail(what, std::string("TEXCOORD components must be FLOAT or an 8- or 16-bit integer, not ") +
+                   component_type_name(type));
+  }
+  const AccessorLayout layout = vector_layout(model, accessor, 2, "TEXCOORD", what);
+  std::vector<float> uvs(2 * accessor.count);
+  decode_vectors(layout, accessor, 2, [&](size_t i, const float* v) {
+    uvs[2 * i] = v[0];
+    uvs[2 * i + 1] = v[1];
+  });
+  return uvs;
+}
+
+std::pair<const unsigned char*, size_t> buffer_view_bytes(const tinygltf::Model& model, int view_index,
+                                                          const std::string& what) {
+  const tinygltf::BufferView& view = checked_view(model, view_index, what);
+  return {model.buffers[static_cast<size_t>(view.buffer)].data.data() + view.byteOffset, view.byteLength};
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& where) {

@@ -1,12 +1,13 @@
 #pragma once
 // Internal to engine/scene: reads glTF 2.0 accessors into plain arrays, checking every index and byte range
 // against the model first, so that a malformed file gives a SceneError and never an out-of-bounds read.
-// Covers the accessor features geometry needs (glTF 2.0 specification, "Binary Data Storage"): byteOffset,
-// bufferView byteStride, accessors without a bufferView (all zeros), sparse substitution, and the quantized
-// integer positions of KHR_mesh_quantization.
+// Covers the accessor features meshes need (glTF 2.0 specification, "Binary Data Storage"): byteOffset,
+// bufferView byteStride, accessors without a bufferView (all zeros), sparse substitution, normalized integer
+// texture coordinates, and the quantized attributes of KHR_mesh_quantization.
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <tiny_gltf.h>
@@ -19,6 +20,19 @@ namespace dacrt::gltf {
 /// (normalized or not, as KHR_mesh_quantization allows). `where` prefixes every error message ("file: mesh 0
 /// primitive 1"). Non-finite values are returned as they are; validate_mesh reports them.
 std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
+/// Reads accessor `accessor_index` as VEC3 normals: FLOAT, or normalized BYTE/SHORT (KHR_mesh_quantization).
+/// Returned as stored (not renormalised, non-finite values kept).
+std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
+/// Reads accessor `accessor_index` as VEC2 texture coordinates, two floats per element (u, v): FLOAT,
+/// UNSIGNED_BYTE/UNSIGNED_SHORT (normalized to [0, 1] in core glTF), or BYTE/SHORT and unnormalized integers
+/// (KHR_mesh_quantization).
+std::vector<float> read_texcoords(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
+/// The bytes of bufferView `view_index` (an embedded image), after checking the view and its buffer range.
+std::pair<const unsigned char*, size_t> buffer_view_bytes(const tinygltf::Model& model, int view_index,
+                                                          const std::string& what);
 
 /// Reads accessor `accessor_index` as SCALAR UNSIGNED_BYTE/UNSIGNED_SHORT/UNSIGNED_INT vertex indices. Range
 /// checks against the vertex count are the caller's, who knows it.

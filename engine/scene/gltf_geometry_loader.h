@@ -1,7 +1,8 @@
 #pragma once
 // glTF 2.0 geometry: every triangle of a .gltf (external or data-URI buffers) or .glb file in world space, and
 // a camera. Materials and textures are not read (images are skipped without decoding, so missing textures do
-// not stop geometry loading); skins and morph targets are ignored (the bind pose is used).
+// not stop geometry loading; load_render_scene reads them); skins and morph targets are ignored (the bind pose
+// is used).
 
 #include <string>
 

@@ -1,9 +1,13 @@
 #include "scene/gltf_mesh_instancer.h"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 
 #include "scene/gltf_accessor_reader.h"
+#include "scene/vertex_normals.h"
 
 namespace dacrt::gltf {
 
@@ -15,16 +19,67 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world) {
     msg << source_ << ": more than " << kMaxTriangles << " triangles after instancing meshes in nodes";
     throw SceneError(msg.str());
   }
-  const auto base = static_cast<uint32_t>(mesh_.positions.size());
-  for (const Vec3f& p : local.positions) mesh_.positions.push_back(world.point(p));
+  std::vector<Vec3f> positions;
+  positions.reserve(local.positions.size());
+  for (const Vec3f& p : local.positions) positions.push_back(world.point(p));
   // A mirroring node transform reverses the winding (glTF 2.0 specification, "Transformations"); swap two
   // corners back so that front faces stay counter-clockwise in world space.
-  const bool mirrored = world.determinant3() < 0.0;
-  for (size_t i = 0; i < local.indices.size(); i += 3) {
-    const uint32_t a = local.indices[i], b = local.indices[i + 1], c = local.indices[i + 2];
-    if (mirrored) mesh_.indices.insert(mesh_.indices.end(), {base + a, base + c, base + b});
-    else mesh_.indices.insert(mesh_.indices.end(), {base + a, base + b, base + c});
+  std::vector<uint32_t> indices = local.indices;
+  if (world.determinant3() < 0.0) {
+    for (size_t i = 0; i < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
   }
+  if (attributes_ == Attributes::shading) add_shading(local, world, positions, indices);
+  const auto base = static_cast<uint32_t>(mesh_.positions.size());
+  mesh_.positions.insert(mesh_.positions.end(), positions.begin(), positions.end());
+  mesh_.indices.reserve(mesh_.indices.size() + indices.size());
+  for (uint32_t index : indices) mesh_.indices.push_back(base + index);
+}
+
+void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Vec3f>& world_positions,
+                                const std::vector<uint32_t>& world_indices) {
+  // Normals transform by the inverse transpose of the linear part, M^-T = C / det(M) with C the cofactor
+  // matrix; C * sign(det) has the same direction and stays defined for a singular M (a node that flattens its
+  // mesh onto a plane still gives that plane's normal).
+  const auto& m = world.m;
+  double cofactor[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      cofactor[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
+    }
+  const double sign = world.determinant3() < 0.0 ? -1.0 : 1.0;
+
+  const size_t count = local.positions.size();
+  std::vector<Vec3f> normals(count);
+  std::vector<size_t> computed;  // vertices without a usable normal from the file
+  for (size_t v = 0; v < count; ++v) {
+    if (!local.has_normal[v]) {
+      computed.push_back(v);
+      continue;
+    }
+    const Vec3f& n = local.normals[v];
+    double t[3];
+    for (int i = 0; i < 3; ++i) t[i] = sign * (cofactor[i][0] * n.x + cofactor[i][1] * n.y + cofactor[i][2] * n.z);
+    const double scale = std::fmax(std::fabs(t[0]), std::fmax(std::fabs(t[1]), std::fabs(t[2])));
+    if (!(scale > 0.0) || !std::isfinite(scale)) {
+      computed.push_back(v);
+      continue;
+    }
+    for (double& c : t) c /= scale;
+    const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    normals[v] = {float(t[0] / len), float(t[1] / len), float(t[2] / len)};
+  }
+  if (!computed.empty()) {
+    // Computed from the world-space triangles, so that a non-uniform scale weights the faces by their real
+    // areas; the winding is already the world one, so these agree with the geometric normals.
+    FaceNormalSums sums(count);
+    sums.add_triangles(world_positions, world_indices, 0, world_indices.size() / 3);
+    for (size_t v : computed) normals[v] = sums.unit(v, {0.f, 0.f, 1.f});
+  }
+  shading_.normals.insert(shading_.normals.end(), normals.begin(), normals.end());
+  shading_.uvs.insert(shading_.uvs.end(), local.uvs.begin(), local.uvs.end());
+  shading_.triangle_material.insert(shading_.triangle_material.end(), local.triangle_material.begin(),
+                                    local.triangle_material.end());
 }
 
 const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
@@ -32,7 +87,7 @@ const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
     LocalMesh local;
     // Primitives of one mesh often share one POSITION accessor (one vertex buffer, several index ranges): it
     // is read once.
-    std::unordered_map<int, VertexRange> ranges;
+    VertexRanges ranges;
     const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       add_primitive(local, ranges, mesh.primitives[p],
@@ -49,19 +104,30 @@ const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
 void MeshInstancer::keep_used_vertices(LocalMesh& local) {
   constexpr uint32_t kUnused = std::numeric_limits<uint32_t>::max();
   std::vector<uint32_t> remap(local.positions.size(), kUnused);
-  std::vector<Vec3f> used;
+  std::vector<uint32_t> order;  // old index of each kept vertex
   for (uint32_t& index : local.indices) {
     if (remap[index] == kUnused) {
-      remap[index] = static_cast<uint32_t>(used.size());
-      used.push_back(local.positions[index]);
+      remap[index] = static_cast<uint32_t>(order.size());
+      order.push_back(index);
     }
     index = remap[index];
   }
-  local.positions = std::move(used);
+  auto gather = [&order](auto& values, size_t per_vertex) {
+    if (values.empty()) return;
+    std::remove_reference_t<decltype(values)> kept;
+    kept.reserve(order.size() * per_vertex);
+    for (uint32_t old : order)
+      for (size_t k = 0; k < per_vertex; ++k) kept.push_back(values[per_vertex * old + k]);
+    values = std::move(kept);
+  };
+  gather(local.positions, 1);
+  gather(local.normals, 1);
+  gather(local.has_normal, 1);
+  gather(local.uvs, 2);
 }
 
-void MeshInstancer::add_primitive(LocalMesh& local, std::unordered_map<int, VertexRange>& ranges,
-                                  const tinygltf::Primitive& primitive, const std::string& what) {
+void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
+                                  const std::string& what) {
   const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;  // absent mode means 4
   if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
       mode == TINYGLTF_MODE_LINE_STRIP) {
@@ -73,7 +139,23 @@ void MeshInstancer::add_primitive(LocalMesh& local, std::unordered_map<int, Vert
   const auto position = primitive.attributes.find("POSITION");
   // Without positions there is nothing to draw, and the specification asks clients to skip such primitives.
   if (position == primitive.attributes.end()) return;
-  auto [range, inserted] = ranges.try_emplace(position->second, VertexRange{0, 0});
+  const bool shading = attributes_ == Attributes::shading;
+  const int material = primitive.material < 0 ? -1 : primitive.material;
+  if (shading && material >= 0 && static_cast<size_t>(material) >= model_.materials.size()) {
+    std::ostringstream msg;
+    msg << what << ": material " << material << " is out of range (the file has " << model_.materials.size()
+        << " materials)";
+    throw SceneError(msg.str());
+  }
+  VertexKey key{position->second, -1, -1, -1};
+  if (shading) {
+    const auto normal = primitive.attributes.find("NORMAL");
+    const auto texcoord = primitive.attributes.find("TEXCOORD_0");
+    key.normal = normal == primitive.attributes.end() ? -1 : normal->second;
+    key.texcoord = texcoord == primitive.attributes.end() ? -1 : texcoord->second;
+    key.material = material;
+  }
+  auto [range, inserted] = ranges.try_emplace(key, VertexRange{0, 0});
   if (inserted) {
     const std::vector<Vec3f> positions = read_positions(model_, position->second, what + ", POSITION");
     if (local.positions.size() + positions.size() >= std::numeric_limits<uint32_t>::max()) {
@@ -81,6 +163,7 @@ void MeshInstancer::add_primitive(LocalMesh& local, std::unordered_map<int, Vert
     }
     range->second = {static_cast<uint32_t>(local.positions.size()), positions.size()};
     local.positions.insert(local.positions.end(), positions.begin(), positions.end());
+    if (shading) read_shading_attributes(local, primitive, positions.size(), what);
   }
   const VertexRange vertices = range->second;
 
@@ -110,6 +193,7 @@ void MeshInstancer::add_primitive(LocalMesh& local, std::unordered_map<int, Vert
 
   auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
     local.indices.insert(local.indices.end(), {vertices.base + a, vertices.base + b, vertices.base + c});
+    if (shading) local.triangle_material.push_back(material);
   };
   const size_t n = indices.size();
   if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -130,6 +214,54 @@ void MeshInstancer::add_primitive(LocalMesh& local, std::unordered_map<int, Vert
       a = indices[i + 1], b = indices[i + 2], c = indices[0];
     }
     if (a != b && b != c && a != c) emit(a, b, c);
+  }
+}
+
+void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive,
+                                            size_t vertex_count, const std::string& what) {
+  // Every attribute of a primitive has POSITION's count (glTF 2.0 specification, "Meshes").
+  auto read_attribute = [&](const char* name, auto reader) {
+    const auto attribute = primitive.attributes.find(name);
+    using Values = decltype(reader(0, std::string()));
+    if (attribute == primitive.attributes.end()) return std::optional<Values>();
+    Values values = reader(attribute->second, what + ", " + name);
+    const size_t count = values.size() / (std::is_same_v<Values, std::vector<float>> ? 2 : 1);
+    if (count != vertex_count) {
+      std::ostringstream msg;
+      msg << what << ": " << name << " accessor " << attribute->second << " has " << count
+          << " elements but POSITION has " << vertex_count;
+      throw SceneError(msg.str());
+    }
+    return std::optional<Values>(std::move(values));
+  };
+
+  const std::optional<std::vector<Vec3f>> normals =
+      read_attribute("NORMAL", [&](int a, const std::string& w) { return read_normals(model_, a, w); });
+  size_t unusable = 0;
+  for (size_t v = 0; v < vertex_count; ++v) {
+    const Vec3f n = normals ? (*normals)[v] : Vec3f{};
+    const bool usable = normals && is_finite(n) && max_abs_component(n) > 0.f;
+    unusable += normals && !usable;
+    local.normals.push_back(n);
+    local.has_normal.push_back(usable ? 1 : 0);
+  }
+  if (unusable > 0) {
+    shading_.warnings.push_back(what + ": " + std::to_string(unusable) +
+                                " NORMAL values are zero or not finite; normals computed from the triangles "
+                                "replace them");
+  }
+
+  const std::optional<std::vector<float>> uvs =
+      read_attribute("TEXCOORD_0", [&](int a, const std::string& w) { return read_texcoords(model_, a, w); });
+  size_t non_finite = 0;
+  for (size_t i = 0; i < 2 * vertex_count; ++i) {
+    const float uv = uvs ? (*uvs)[i] : 0.f;
+    non_finite += !std::isfinite(uv);
+    local.uvs.push_back(std::isfinite(uv) ? uv : 0.f);
+  }
+  if (non_finite > 0) {
+    shading_.warnings.push_back(what + ": " + std::to_string(non_finite) +
+                                " TEXCOORD_0 values are not finite; 0 replaces them");
   }
 }
 

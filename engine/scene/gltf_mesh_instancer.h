@@ -2,8 +2,11 @@
 // Internal to engine/scene: turns glTF mesh instances into one world-space TriangleMesh. Each mesh's triangle
 // primitives are read once (TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; points and lines skipped), checked
 // (indices in range, used vertices finite), reduced to the vertices they use, then copied out per instance.
+// With Attributes::shading it also carries what the renderer shades with: normals (transformed by the inverse
+// transpose of the node's matrix, or computed in world space), TEXCOORD_0 and each triangle's material.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -18,14 +21,28 @@ namespace dacrt::gltf {
 
 class MeshInstancer {
  public:
+  enum class Attributes {
+    positions,  ///< only what tracers need
+    shading,    ///< also NORMAL, TEXCOORD_0 and materials (see Shading)
+  };
+
+  /// Per vertex of take()'s mesh and per triangle, with Attributes::shading (empty otherwise).
+  struct Shading {
+    std::vector<Vec3f> normals;          ///< world space, unit length
+    std::vector<float> uvs;              ///< 2 per vertex, 0 where the primitive has no TEXCOORD_0
+    std::vector<int> triangle_material;  ///< the primitive's material index (checked), -1 for none
+    std::vector<std::string> warnings;   ///< data that was replaced (unusable normals, non-finite uvs)
+  };
+
   /// `source` names the file in error messages; both references must outlive the instancer.
-  MeshInstancer(const tinygltf::Model& model, const std::string& source)
-      : model_(model), source_(source), cache_(model.meshes.size()) {}
+  MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes = Attributes::positions)
+      : model_(model), source_(source), attributes_(attributes), cache_(model.meshes.size()) {}
 
   /// Appends mesh `mesh_index` (in range) transformed by `world`. Throws SceneError for bad primitive data or
   /// when the total would pass kMaxTriangles.
   void add_instance(size_t mesh_index, const Mat4d& world);
   TriangleMesh take() { return std::move(mesh_); }
+  Shading take_shading() { return std::move(shading_); }
 
   /// 2^28 triangles (3 GiB of indices): far beyond the scenes this service is for, and far below 2^32
   /// vertices, so it refuses runaway instancing before memory runs out.
@@ -36,22 +53,47 @@ class MeshInstancer {
   struct LocalMesh {
     std::vector<Vec3f> positions;
     std::vector<uint32_t> indices;
+    // Attributes::shading only, per vertex and per triangle:
+    std::vector<Vec3f> normals;      ///< as the file stores them
+    std::vector<char> has_normal;    ///< 0: none, or zero/non-finite in the file: computed per instance
+    std::vector<float> uvs;          ///< 2 per vertex
+    std::vector<int> triangle_material;
   };
-  /// Where a POSITION accessor's vertices start in the LocalMesh being built, and how many there are.
+  /// Primitives share vertices only when they read the same accessors and use the same material (positions
+  /// only: the same POSITION accessor), so a vertex never mixes attributes of two materials.
+  struct VertexKey {
+    int position, normal, texcoord, material;
+    bool operator==(const VertexKey&) const = default;
+  };
+  struct VertexKeyHash {
+    size_t operator()(const VertexKey& k) const {
+      size_t h = std::hash<int>()(k.position);
+      for (int v : {k.normal, k.texcoord, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
+      return h;
+    }
+  };
+  /// Where a primitive's vertices start in the LocalMesh being built, and how many there are.
   struct VertexRange {
     uint32_t base;
     size_t count;
   };
+  using VertexRanges = std::unordered_map<VertexKey, VertexRange, VertexKeyHash>;
 
   const LocalMesh& local_mesh(size_t mesh_index);
   static void keep_used_vertices(LocalMesh& local);
-  void add_primitive(LocalMesh& local, std::unordered_map<int, VertexRange>& ranges,
-                     const tinygltf::Primitive& primitive, const std::string& what);
+  void add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
+                     const std::string& what);
+  void read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
+                               const std::string& what);
+  void add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Vec3f>& world_positions,
+                   const std::vector<uint32_t>& world_indices);
 
   const tinygltf::Model& model_;
   const std::string& source_;
+  Attributes attributes_;
   std::vector<std::optional<LocalMesh>> cache_;
   TriangleMesh mesh_;
+  Shading shading_;
 };
 
 }  // namespace dacrt::gltf

@@ -107,7 +107,19 @@ std::vector<size_t> scene_roots(const tinygltf::Model& model, const std::vector<
   return roots;
 }
 
-/// Depth-first over the scene's trees (children in file order), collecting mesh instances and camera nodes.
+/// The light index of a node's KHR_lights_punctual object; -1 (out of range for every file) unless it is an
+/// integer that fits an int.
+int light_reference(const tinygltf::Value& value) {
+  if (value.IsInt()) return value.Get<int>();
+  if (value.IsReal()) {
+    const double v = value.Get<double>();
+    if (v >= 0.0 && v <= 2147483647.0 && v == std::floor(v)) return int(v);
+  }
+  return -1;
+}
+
+/// Depth-first over the scene's trees (children in file order), collecting mesh instances, camera and light
+/// nodes.
 /// Iterative, so a deep hierarchy cannot overflow the stack; a node reached twice means the file's hierarchy is
 /// not a forest (a root that is also a child, or a cycle through a root) and is refused.
 void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, const std::string& source,
@@ -144,6 +156,10 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
       if (model.cameras[size_t(node.camera)].type == "perspective") {
         out.cameras.push_back({index, size_t(node.camera), world});
       }
+    }
+    const auto lights = node.extensions.find("KHR_lights_punctual");
+    if (lights != node.extensions.end() && lights->second.IsObject() && lights->second.Has("light")) {
+      out.lights.push_back({index, light_reference(lights->second.Get("light")), world});
     }
     for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
       stack.emplace_back(size_t(*child), world);

@@ -1,6 +1,6 @@
 #pragma once
-// Internal to engine/scene: the glTF node hierarchy of one scene, flattened into world-space mesh instances and
-// camera nodes. Checks what the hierarchy can get wrong (indices out of range, a node with two parents or in a
+// Internal to engine/scene: the glTF node hierarchy of one scene, flattened into world-space mesh instances,
+// camera nodes and KHR_lights_punctual light nodes. Checks what the hierarchy can get wrong (indices out of range, a node with two parents or in a
 // cycle, malformed transforms) and names the file and node in each SceneError.
 
 #include <cstddef>
@@ -61,13 +61,21 @@ struct CameraNode {
   Mat4d world;
 };
 
+/// A node carrying a KHR_lights_punctual light ("extensions": {"KHR_lights_punctual": {"light": index}}).
+struct LightNode {
+  size_t node;
+  int light;  ///< as the file says: range checks against model.lights are the caller's (geometry needs none)
+  Mat4d world;
+};
+
 struct SceneInstances {
   std::vector<MeshInstance> meshes;
   std::vector<CameraNode> cameras;
+  std::vector<LightNode> lights;
 };
 
 /// Walks the scene to render: the default scene, else scene 0, else every parentless node when the file has no
-/// scenes. Depth-first, roots and children in file order; a node's world matrix is its parents' times its own
+/// scenes. Depth-first, roots and children in file order (the order of every list in SceneInstances); a node's world matrix is its parents' times its own
 /// (matrix, or T * R * S with a unit quaternion; glTF 2.0 specification, "Transformations").
 SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source);
 

@@ -1,0 +1,173 @@
+#include "cli/render_command.h"
+
+#include <cctype>
+#include <cstdio>
+#include <optional>
+
+#include "cli/interrupt.h"
+#include "cli/progress_bar.h"
+#include "cli/render_output.h"
+#include "cli/scene_hash.h"
+#include "cli/sweep.h"
+#include "cli/sweep_report.h"
+#include "render/render_statistics_json.h"
+#include "render/renderer.h"
+#include "scene/builtin_scenes.h"
+
+namespace dacrt::cli {
+namespace {
+
+RenderScene load_scene_with_warnings(const std::string& name_or_path) {
+  RenderScene scene = load_render_scene_any(name_or_path);
+  for (const std::string& warning : scene.warnings) {
+    std::fprintf(stderr, "dacrt-render: warning: %s\n", warning.c_str());
+  }
+  return scene;
+}
+
+/// Read before rendering, so a bad or mis-sized reference fails in a second, not after the render.
+ImageRGBA read_reference(const std::string& path, int width, int height) {
+  ImageRGBA reference;
+  try {
+    reference = read_image(path);
+  } catch (const ImageError& e) {
+    throw ImageError(std::string("--reference: ") + e.what());
+  }
+  if (reference.width != width || reference.height != height) {
+    throw std::invalid_argument("--reference: '" + path + "' is " + std::to_string(reference.width) + "x" +
+                                std::to_string(reference.height) + ", the render is " + std::to_string(width) + "x" +
+                                std::to_string(height) + " (--width, --height)");
+  }
+  return reference;
+}
+
+std::string seconds(double ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", ms / 1000.0);
+  return text;
+}
+
+RenderResult render_with_progress(const RenderScene& scene, const RenderSettings& settings, bool verbose,
+                                  const std::string& label) {
+  ProgressBar bar(stderr, ProgressBar::stderr_is_terminal(), verbose, label);
+  RenderResult result = render(scene, settings, [&](const RenderProgress& p) { return bar.update(p); });
+  bar.finish("rendered " + scene.name + " with " + settings.method + " in " + seconds(result.statistics.total_ms));
+  if (result.statistics.nonfinite_pixels > 0) {
+    std::fprintf(stderr, "dacrt-render: warning: %llu pixels are NaN or infinite\n",
+                 static_cast<unsigned long long>(result.statistics.nonfinite_pixels));
+  }
+  return result;
+}
+
+/// Writes what was asked for and returns the names written, for the summary.
+std::string write_outputs(const RenderOptions& options, const RenderScene& scene, const std::string& hash,
+                          const RenderSettings& settings, const RenderResult& result,
+                          const std::optional<ImageDifference>& difference) {
+  std::string written;
+  const auto note = [&](const std::string& path) { written += (written.empty() ? "" : ", ") + path; };
+  if (!options.out_path.empty()) {
+    const ImageMetadata metadata =
+        render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
+    write_render_exr(options.out_path, result, metadata);
+    note(options.out_path);
+  }
+  if (!options.preview_path.empty()) {
+    write_png_preview(options.preview_path, result.color, options.preview_exposure);
+    note(options.preview_path);
+  }
+  if (!options.stats_path.empty()) {
+    write_text_file(options.stats_path, render_report_json(scene, settings, result, difference));
+    note(options.stats_path);
+  }
+  return written;
+}
+
+void print_summary(const RenderScene& scene, const RenderSettings& s, const RenderResult& result,
+                   const std::optional<ImageDifference>& difference, const std::string& written) {
+  const RenderStatistics& st = result.statistics;
+  std::printf("%s (%s, %zu triangles): %dx%d, %d spp, %d bounces, %s, %d threads\n", scene.name.c_str(),
+              scene.source.c_str(), scene.mesh.triangle_count(), s.width, s.height, s.spp, s.bounces,
+              s.method.c_str(), s.threads);
+  std::printf("  %s: total %s (trace %s, shade %s, build %s), %.2f M rays at %.2f M rays/s, peak %.0f MiB\n",
+              s.method.c_str(), seconds(st.total_ms).c_str(), seconds(st.trace_ms).c_str(),
+              seconds(st.shade_ms).c_str(), seconds(st.build_ms).c_str(), double(st.rays) / 1e6,
+              st.rays_per_second / 1e6, double(st.peak_rss_bytes) / (1024.0 * 1024.0));
+  if (difference) {
+    std::printf("  vs reference: rmse %.6g, relative mse %.6g, psnr %.2f dB\n", difference->rmse,
+                difference->relative_mse, difference->psnr_db);
+  }
+  if (!written.empty()) std::printf("  wrote %s\n", written.c_str());
+  std::fflush(stdout);
+}
+
+bool ends_with_json(const std::string& path) {
+  if (path.size() < 5) return false;
+  std::string tail = path.substr(path.size() - 5);
+  for (char& c : tail) c = char(std::tolower(uint8_t(c)));
+  return tail == ".json";
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+  const RenderSettings& settings = options.settings;
+  std::optional<ImageRGBA> reference;
+  if (!options.reference_path.empty()) {
+    reference = read_reference(options.reference_path, settings.width, settings.height);
+  }
+  const RenderScene scene = load_scene_with_warnings(options.scene);
+  // Hashed right after loading, so the hash describes the bytes that were rendered even if the file changes later.
+  const std::string hash = scene_hash(options.scene, scene);
+  const RenderResult result = render_with_progress(scene, settings, options.progress, "dacrt-render:");
+  std::optional<ImageDifference> difference;
+  if (reference) difference = compare_images(result.color, *reference);
+  const std::string written = write_outputs(options, scene, hash, settings, result, difference);
+  print_summary(scene, settings, result, difference, written);
+  return 0;
+}
+
+int run_sweep_command(const RenderOptions& options) {
+  const SweepOptions& sweep = options.sweep;
+  ImageRGBA reference;
+  SweepReference info;
+  std::optional<RenderScene> scene;
+  if (!options.reference_path.empty()) {
+    reference = read_reference(options.reference_path, options.settings.width, options.settings.height);
+    info.file = options.reference_path;
+    scene = load_scene_with_warnings(options.scene);
+  } else {
+    scene = load_scene_with_warnings(options.scene);
+    const std::string hash = scene_hash(options.scene, *scene);
+    const RenderSettings reference_settings = sweep_reference_settings(options.settings, sweep);
+    RenderResult result = render_with_progress(*scene, reference_settings, options.progress, "dacrt-render: reference");
+    info.method = reference_settings.method;
+    info.spp = reference_settings.spp;
+    info.bounces = reference_settings.bounces;
+    info.total_ms = result.statistics.total_ms;
+    const std::string written = write_outputs(options, *scene, hash, reference_settings, result, std::nullopt);
+    if (!written.empty()) std::fprintf(stderr, "dacrt-render: reference written to %s\n", written.c_str());
+    reference = std::move(result.color);
+  }
+  const SweepResult table = run_sweep(
+      *scene, options.settings, sweep, reference, info,
+      [](const std::string& line) { std::fprintf(stderr, "dacrt-render: sweep %s\n", line.c_str()); },
+      [] { return !interrupt_requested(); });
+  for (const std::string& path : sweep.outputs) {
+    write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
+  }
+  std::printf("%s: %zu renders (%zu spp values x %d bounce settings x %zu methods) against a %s reference\n",
+              scene->name.c_str(), table.rows.size(), sweep_spp_series(sweep.spp_max).size(), sweep.bounces_max + 1,
+              sweep.methods.size(),
+              info.file.empty() ? (std::to_string(info.spp) + " spp " + info.method).c_str() : info.file.c_str());
+  std::printf("%-7s %6s %8s %11s %11s %11s %12s %9s\n", "method", "spp", "bounces", "total_ms", "trace_ms",
+              "shade_ms", "rmse", "psnr_db");
+  for (const SweepRow& r : table.rows) {
+    std::printf("%-7s %6d %8d %11.1f %11.1f %11.1f %12.6g %9.2f\n", r.method.c_str(), r.spp, r.bounces, r.total_ms,
+                r.trace_ms, r.shade_ms, r.error.rmse, r.error.psnr_db);
+  }
+  for (const std::string& path : sweep.outputs) std::printf("wrote %s\n", path.c_str());
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace dacrt::cli

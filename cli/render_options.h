@@ -1,0 +1,49 @@
+#pragma once
+// The command line of dacrt-render: the scene, the job (RenderSettings), the files to write, and the sweep.
+
+#include <string>
+#include <vector>
+
+#include "render/render_settings.h"
+
+namespace dacrt::cli {
+
+/// --sweep: renders one reference, then every (method, bounces, spp) of the series, and tabulates error vs time.
+struct SweepOptions {
+  bool enabled = false;
+  int spp_max = 0;                   ///< the series is 1, 2, 4, ... up to this (and this); 0 until resolved
+  int bounces_max = -1;              ///< bounces 0 ... this; -1 until resolved
+  std::vector<std::string> methods;  ///< the reference is rendered with the first
+  int reference_spp = 0;             ///< samples of the reference; default 16 * spp_max
+  int repeat = 1;                    ///< renders per row; the fastest one's times are reported (images are equal)
+  std::vector<std::string> outputs;  ///< .csv and/or .json files for the table
+};
+
+struct RenderOptions {
+  std::string scene;           ///< file or built-in name; empty: the built-in Cornell box
+  RenderSettings settings;     ///< threads resolved: 0 (the default) becomes the number of logical CPUs
+  std::string out_path;        ///< .exr; with --sweep: the reference image
+  std::string stats_path;      ///< JSON statistics (schema in the README); with --sweep: the reference's
+  std::string preview_path;    ///< .png, tone-mapped
+  float preview_exposure = 0;  ///< stops, applied before tone mapping
+  std::string reference_path;  ///< .exr to compare against; with --sweep: used instead of rendering one
+  bool progress = false;       ///< show progress on stderr even when it is not a terminal
+  SweepOptions sweep;
+  bool help = false;
+  bool version = false;
+};
+
+/// Parses argv[1..]. Throws std::invalid_argument whose message names the bad argument and what is wrong with it.
+/// Checks only the arguments themselves; check_paths() looks at the file system.
+RenderOptions parse_render_options(const std::vector<std::string>& args);
+
+/// Before anything is rendered: every input file exists and every output's folder does, so that a long render
+/// never ends in "cannot write". Throws std::invalid_argument naming the option.
+void check_paths(const RenderOptions& options);
+
+/// The spp values of a sweep: 1, 2, 4, ... below spp_max, then spp_max.
+std::vector<int> sweep_spp_series(int spp_max);
+
+std::string render_usage();
+
+}  // namespace dacrt::cli

@@ -1,0 +1,28 @@
+#pragma once
+// What dacrt-render writes: the EXR (colour, optional AOV layers, dacrt/* metadata), the PNG preview and the
+// statistics file.
+
+#include <string>
+
+#include "image/image_io.h"
+#include "render/renderer.h"
+
+namespace dacrt::cli {
+
+/// The EXR header attributes in our "dacrt/" namespace (OpenEXR has no standard render-time attribute):
+/// dacrt/method, dacrt/sceneHash, dacrt/scene, dacrt/seed (a string: seeds are 64-bit, EXR ints 32), dacrt/version
+/// as strings; dacrt/spp, dacrt/bounces as ints; dacrt/renderTimeSeconds as a float.
+ImageMetadata render_metadata(const RenderSettings& settings, const std::string& scene_source,
+                              const std::string& scene_hash, double render_seconds);
+
+/// Writes the colour image plus, when the result has them, the AOV layers albedo.R/G/B, N.X/Y/Z and Z.
+void write_render_exr(const std::string& path, const RenderResult& result, const ImageMetadata& metadata);
+
+/// Writes text to a temporary file in the same folder, then renames it over `path`, so a reader never sees a
+/// half-written file. Throws std::runtime_error naming the file.
+void write_text_file(const std::string& path, const std::string& text);
+
+/// The program's version (the CMake project version).
+std::string dacrt_version();
+
+}  // namespace dacrt::cli

@@ -1,0 +1,114 @@
+#include "scene/gltf_model_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <vector>
+
+namespace dacrt::gltf {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+std::vector<unsigned char> read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError("cannot open " + path + ": it is a directory");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw SceneError("cannot open " + path + ": " + std::strerror(errno));
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw SceneError("cannot open " + path + ": cannot determine its size");
+  // tinygltf takes the length as unsigned int.
+  if (static_cast<unsigned long long>(size) > std::numeric_limits<unsigned int>::max()) {
+    throw SceneError(path + ": files of 4 GiB or more are not supported");
+  }
+  std::vector<unsigned char> bytes(static_cast<size_t>(size));
+  in.seekg(0);
+  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
+    throw SceneError("cannot read " + path);
+  }
+  return bytes;
+}
+
+/// Accepts every image without decoding it, so that missing or undecodable textures do not fail the load
+/// (tinygltf already only warns about missing external image files).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+/// Keeps the encoded bytes for OpenImageIO: tinygltf's own decoder (stb_image) would decode to 8 bits, know
+/// fewer formats and fail the whole load on a bad image.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+  // For a bufferView image tinygltf passes a pointer computed from the view without checking it against the
+  // buffer, so those bytes are not touched here.
+  if (image->bufferView >= 0 || bytes == nullptr || size <= 0) return true;
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+}  // namespace
+
+tinygltf::Model read_gltf_model(const std::string& path, ImageBytes images) {
+  const std::string extension = lower(std::filesystem::path(path).extension().string());
+  if (extension != ".gltf" && extension != ".glb") {
+    throw SceneError(path + ": unsupported file extension '" + extension + "' (expected .gltf or .glb)");
+  }
+  const bool binary_extension = extension == ".glb";
+  std::vector<unsigned char> bytes = read_file(path);
+  if (bytes.empty()) throw SceneError(path + ": the file is empty");
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(images == ImageBytes::skip ? &skip_image : &keep_encoded_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  // The content decides, not the extension: a GLB starts with the magic "glTF" (glTF 2.0 specification,
+  // "GLB File Format Specification"), anything else is parsed as JSON.
+  const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  try {
+    if (glb) {
+      ok = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                       base_dir);
+    } else {
+      if (binary_extension) {
+        throw SceneError(path + ": not a GLB file (it does not start with the magic \"glTF\")");
+      }
+      ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                      static_cast<unsigned int>(bytes.size()), base_dir);
+    }
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // tinygltf catches JSON syntax errors itself, but a wrongly typed member can still escape as an exception.
+    throw SceneError(path + ": invalid glTF: " + e.what());
+  }
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw SceneError(path + ": invalid glTF: " + (err.empty() ? "tinygltf gave no reason" : err));
+  }
+  for (const std::string& required : model.extensionsRequired) {
+    // These change how geometry is stored or instanced; without them the file's triangles cannot be read.
+    if (required == "KHR_draco_mesh_compression" || required == "EXT_meshopt_compression" ||
+        required == "KHR_meshopt_compression" || required == "EXT_mesh_gpu_instancing") {
+      throw SceneError(path + ": requires the extension " + required + ", which is not supported");
+    }
+  }
+  return model;
+}
+
+void check_scene_mesh(const TriangleMesh& mesh, const std::string& path) {
+  if (mesh.triangle_count() == 0) {
+    throw SceneError(path + ": the scene has no triangles (no node of it uses a mesh with triangle primitives)");
+  }
+  validate_mesh(mesh, path);
+}
+
+}  // namespace dacrt::gltf

@@ -1,0 +1,86 @@
+#include "scene/gltf_render_scene_loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "scene/default_material.h"
+#include "scene/gltf_camera_pose.h"
+#include "scene/gltf_lights.h"
+#include "scene/gltf_materials.h"
+#include "scene/gltf_mesh_instancer.h"
+#include "scene/gltf_model_file.h"
+#include "scene/gltf_scene_graph.h"
+#include "scene/gltf_textures.h"
+
+namespace dacrt {
+namespace {
+
+/// Extensions whose data this loader reads (KHR_texture_transform is only detected, to warn where it is used).
+const std::set<std::string>& supported_extensions() {
+  static const std::set<std::string> names = {
+      "KHR_materials_emissive_strength", "KHR_materials_transmission", "KHR_materials_ior",
+      "KHR_lights_punctual",             "KHR_mesh_quantization",      "EXT_texture_webp"};
+  return names;
+}
+
+/// One warning per extension the file uses that is not read: the render will differ from what its author saw.
+void warn_about_extensions(const tinygltf::Model& model, const std::string& path, std::vector<std::string>& warnings) {
+  std::set<std::string> used(model.extensionsUsed.begin(), model.extensionsUsed.end());
+  used.insert(model.extensionsRequired.begin(), model.extensionsRequired.end());
+  for (const std::string& name : used) {
+    if (supported_extensions().count(name)) continue;
+    const bool required = std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), name) !=
+                          model.extensionsRequired.end();
+    warnings.push_back(path + ": " + (required ? "requires" : "uses") + " the extension " + name +
+                       ", which is not supported; the scene is rendered without it");
+  }
+}
+
+}  // namespace
+
+RenderScene load_render_scene(const std::string& path) {
+  const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
+  const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path);
+
+  RenderScene scene;
+  scene.name = std::filesystem::path(path).stem().string();
+  scene.source = path;
+  warn_about_extensions(model, path, scene.warnings);
+
+  gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading);
+  for (const gltf::MeshInstance& instance : instances.meshes) instancer.add_instance(instance.mesh, instance.world);
+  scene.mesh = instancer.take();
+  gltf::check_scene_mesh(scene.mesh, path);
+  gltf::MeshInstancer::Shading shading = instancer.take_shading();
+  scene.normals = std::move(shading.normals);
+  scene.uvs = std::move(shading.uvs);
+  scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
+
+  gltf::TextureTable textures(model, path, scene.warnings);
+  for (size_t m = 0; m < model.materials.size(); ++m) {
+    scene.materials.push_back(gltf::read_material(model, m, textures, path, scene.warnings));
+  }
+  scene.textures = textures.decode(scene.materials);
+
+  // Primitives without a material share one default, appended after the file's so that indices match the file.
+  const auto default_index = static_cast<uint32_t>(scene.materials.size());
+  bool default_used = false;
+  scene.triangle_material.reserve(shading.triangle_material.size());
+  for (int material : shading.triangle_material) {
+    default_used |= material < 0;
+    scene.triangle_material.push_back(material < 0 ? default_index : uint32_t(material));
+  }
+  if (default_used) scene.materials.push_back(default_material());
+
+  for (const gltf::LightNode& node : instances.lights) {
+    if (auto light = gltf::read_light(model, node, path, scene.warnings)) scene.lights.push_back(std::move(*light));
+  }
+  const BBox3f bounds = scene.mesh.bounds();
+  for (const gltf::CameraNode& node : instances.cameras) {
+    scene.cameras.push_back(gltf::camera_pose(model, node, bounds, path));
+  }
+  return scene;
+}
+
+}  // namespace dacrt

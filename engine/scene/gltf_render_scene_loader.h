@@ -1,0 +1,32 @@
+#pragma once
+// A glTF 2.0 file as everything the renderer needs (render_scene.h): the same world-space triangles as
+// load_gltf_geometry, plus shading normals, TEXCOORD_0, materials with their decoded textures, punctual lights
+// and perspective cameras.
+
+#include <string>
+
+#include "scene/render_scene.h"
+
+namespace dacrt {
+
+/// Loads `path` (.gltf with external or data-URI buffers and images, or .glb), using the scene and node
+/// transforms as load_gltf_geometry does; its triangles are the same, in the same order.
+///
+/// - normals: the file's NORMAL through the inverse transpose of the node matrix, normalised; where a
+///   primitive has none (or a zero/non-finite one) the area-weighted normal of the world-space triangles.
+///   Primitives with different materials or attributes never share vertices.
+/// - uvs: TEXCOORD_0 (float or normalized 8/16-bit), 0 where absent.
+/// - materials: the file's, in file order, then a default grey one (default_material.h) when some primitive
+///   has no material; triangle_material per triangle.
+/// - textures: decoded by OpenImageIO from bufferViews, data URIs or files beside the glTF; base colour and
+///   emissive ones converted from sRGB to linear (a separate copy when an image also serves as data).
+/// - lights: KHR_lights_punctual nodes in node order; cameras: perspective camera nodes in node order.
+/// - warnings: everything repaired or ignored. A missing or undecodable texture is one of them (the slot is
+///   -1, so the factor applies), as are out-of-range factors (clamped) and unsupported extensions.
+///
+/// Throws SceneError with load_gltf_geometry's messages for a bad file, and for an out-of-range material or
+/// light index, attribute counts that differ from POSITION's, or a camera or light node whose transform gives
+/// no usable pose.
+RenderScene load_render_scene(const std::string& path);
+
+}  // namespace dacrt

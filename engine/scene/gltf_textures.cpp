@@ -1,0 +1,196 @@
+#include "scene/gltf_textures.h"
+
+#include <array>
+#include <cmath>
+#include <exception>
+
+#include "image/image_io.h"
+#include "scene/gltf_accessor_reader.h"
+#include "scene/gltf_scene_graph.h"
+
+namespace dacrt::gltf {
+namespace {
+
+/// File name extension for an image's MIME type, so that OpenImageIO's messages read naturally.
+std::string extension_for(const std::string& mime_type) {
+  if (mime_type == "image/png") return ".png";
+  if (mime_type == "image/jpeg") return ".jpg";
+  if (mime_type == "image/webp") return ".webp";
+  if (mime_type == "image/ktx2") return ".ktx2";
+  return "";
+}
+
+/// An image's source index: `source`, else that of EXT_texture_webp or KHR_texture_basisu (whose images
+/// OpenImageIO may or may not decode; failing that is a warning like any bad image).
+int texture_source(const tinygltf::Texture& texture) {
+  if (texture.source >= 0) return texture.source;
+  for (const char* extension : {"EXT_texture_webp", "KHR_texture_basisu"}) {
+    const auto found = texture.extensions.find(extension);
+    if (found != texture.extensions.end() && found->second.IsObject() && found->second.Has("source") &&
+        found->second.Get("source").IsInt()) {
+      return found->second.Get("source").Get<int>();
+    }
+  }
+  return -1;
+}
+
+/// srgb_to_linear of k / 255 for every k: 8-bit textures (nearly all of them) are converted by table lookup.
+const std::array<float, 256>& srgb_8bit_table() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int k = 0; k < 256; ++k) t[size_t(k)] = srgb_to_linear(float(k) / 255.f);
+    return t;
+  }();
+  return table;
+}
+
+void convert_srgb_to_linear(ImageRGBA& image) {
+  const std::array<float, 256>& table = srgb_8bit_table();
+  for (size_t i = 0; i < image.pixels.size(); i += 4) {
+    for (size_t c = 0; c < 3; ++c) {
+      float& v = image.pixels[i + c];
+      // read_image gives 8-bit values as k / 255 exactly; anything else (16-bit, float) takes the formula.
+      const float scaled = v * 255.f;
+      const float k = std::round(scaled);
+      v = (k == scaled && k >= 0.f && k <= 255.f) ? table[size_t(k)] : srgb_to_linear(v);
+    }
+  }
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i == 0 ? "" : ", ") + items[i];
+  return out;
+}
+
+}  // namespace
+
+float srgb_to_linear(float encoded) {
+  // Piecewise: a linear toe below 0.04045, the 2.4 power above it (IEC 61966-2-1).
+  if (!(encoded > 0.04045f)) return encoded / 12.92f;
+  return float(std::pow((double(encoded) + 0.055) / 1.055, 2.4));
+}
+
+void TextureTable::warn(const std::string& what, const std::string& problem) const {
+  warnings_.push_back(source_ + ": " + what + ": " + problem);
+}
+
+TextureSlot TextureTable::request(int texture_index, int tex_coord, bool has_texture_transform, TexelEncoding encoding,
+                                  const std::string& what) {
+  TextureSlot slot;
+  if (texture_index < 0 || static_cast<size_t>(texture_index) >= model_.textures.size()) {
+    warn(what, "texture " + std::to_string(texture_index) + " is out of range (the file has " +
+                   std::to_string(model_.textures.size()) + " textures); the factor is used instead");
+    return slot;
+  }
+  if (tex_coord != 0) {
+    warn(what, "uses TEXCOORD_" + std::to_string(tex_coord) + ", but only TEXCOORD_0 is loaded; the factor is "
+                                                               "used instead");
+    return slot;
+  }
+  const tinygltf::Texture& texture = model_.textures[size_t(texture_index)];
+  const int image = texture_source(texture);
+  if (image < 0 || static_cast<size_t>(image) >= model_.images.size()) {
+    warn(what, describe("texture", size_t(texture_index), texture.name) + " has " +
+                   (image < 0 ? std::string("no image source")
+                              : "image " + std::to_string(image) + ", out of range (the file has " +
+                                    std::to_string(model_.images.size()) + " images)") +
+                   "; the factor is used instead");
+    return slot;
+  }
+  if (has_texture_transform) {
+    warn(what, "KHR_texture_transform is not supported; the texture is applied untransformed");
+  }
+  const auto key = std::make_pair(size_t(image), encoding);
+  auto [found, inserted] = by_image_.try_emplace(key, int(requests_.size()));
+  if (inserted) requests_.push_back({size_t(image), encoding, {}});
+  requests_[size_t(found->second)].users.push_back(what);
+  slot.texture = found->second;
+  return slot;
+}
+
+bool TextureTable::image_bytes(size_t image_index, const unsigned char*& data, size_t& size, std::string& name,
+                               std::string& problem) {
+  const tinygltf::Image& image = model_.images[image_index];
+  name = image.uri.empty() ? "image" + std::to_string(image_index) + extension_for(image.mimeType) : image.uri;
+  if (image.bufferView >= 0) {
+    try {
+      const auto [bytes, length] = buffer_view_bytes(model_, image.bufferView, "the image's bytes");
+      data = bytes;
+      size = length;
+    } catch (const SceneError& e) {
+      problem = e.what();
+      return false;
+    }
+  } else if (!image.image.empty()) {
+    data = image.image.data();
+    size = image.image.size();
+  } else if (!image.uri.empty()) {
+    problem = "cannot read the file '" + image.uri + "' (missing or empty; looked for beside the glTF file)";
+    return false;
+  } else {
+    problem = "the image has no data";
+    return false;
+  }
+  if (size == 0) {
+    problem = "the image has no data (0 bytes)";
+    return false;
+  }
+  return true;
+}
+
+std::vector<ImageRGBA> TextureTable::decode(std::vector<Material>& materials) {
+  // Requests of the same image, so that each image is decoded once however many slots use it.
+  std::map<size_t, std::vector<size_t>> by_image;
+  for (size_t r = 0; r < requests_.size(); ++r) by_image[requests_[r].image].push_back(r);
+
+  std::vector<ImageRGBA> decoded(requests_.size());
+  std::vector<char> ok(requests_.size(), 0);
+  for (const auto& [image_index, requests] : by_image) {
+    const unsigned char* data = nullptr;
+    size_t size = 0;
+    std::string name, problem;
+    ImageRGBA pixels;
+    if (image_bytes(image_index, data, size, name, problem)) {
+      try {
+        pixels = read_image_from_memory(data, size, name);
+      } catch (const ImageError& e) {
+        problem = std::string("cannot be decoded: ") + e.what();
+      } catch (const std::exception& e) {
+        // e.g. std::bad_alloc for damaged dimensions: still only this texture's problem.
+        problem = std::string("cannot be decoded: ") + e.what();
+      }
+    }
+    if (!problem.empty()) {
+      std::vector<std::string> users;
+      for (size_t r : requests) users.insert(users.end(), requests_[r].users.begin(), requests_[r].users.end());
+      warn(describe("image", image_index, model_.images[image_index].name),
+           problem + "; " + join(users) + " fall back to the factor");
+      continue;
+    }
+    for (size_t i = 0; i < requests.size(); ++i) {
+      const size_t r = requests[i];
+      // One copy per encoding; the last user takes the decoded pixels themselves.
+      decoded[r] = i + 1 == requests.size() ? std::move(pixels) : pixels;
+      if (requests_[r].encoding == TexelEncoding::srgb) convert_srgb_to_linear(decoded[r]);
+      ok[r] = 1;
+    }
+  }
+
+  std::vector<int> final_index(requests_.size(), -1);
+  std::vector<ImageRGBA> textures;
+  for (size_t r = 0; r < requests_.size(); ++r) {
+    if (!ok[r]) continue;
+    final_index[r] = int(textures.size());
+    textures.push_back(std::move(decoded[r]));
+  }
+  for (Material& m : materials) {
+    for (TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                              &m.emissive_texture, &m.transmission_texture}) {
+      if (slot->present()) slot->texture = final_index[size_t(slot->texture)];
+    }
+  }
+  return textures;
+}
+
+}  // namespace dacrt::gltf
