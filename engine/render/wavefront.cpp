@@ -197,14 +197,7 @@ void WavefrontIntegrator::gather_shadow_rays() {
 void WavefrontIntegrator::compact_live_paths() {
   implicit_states_ = false;  // shading wrote every survivor's state
   const size_t live = c_.parallel.compact_in_place(alive_, rays_.size(), [&](size_t from, size_t to) {
-    rays_.ox[to] = rays_.ox[from];
-    rays_.oy[to] = rays_.oy[from];
-    rays_.oz[to] = rays_.oz[from];
-    rays_.dx[to] = rays_.dx[from];
-    rays_.dy[to] = rays_.dy[from];
-    rays_.dz[to] = rays_.dz[from];
-    rays_.tmin[to] = rays_.tmin[from];
-    rays_.tmax[to] = rays_.tmax[from];
+    copy_ray(rays_, from, rays_, to);
     states_[to] = states_[from];
   });
   rays_.resize(live);
