@@ -2,7 +2,8 @@
 // The divide-and-conquer recursion shared line for line by `afra` and `ours` (what differs is node_split.cpp):
 // a node is a set of rays and a set of triangles; it is a brute-force leaf below the thresholds, otherwise its
 // triangles are split in two and each child receives the rays that can reach it (Keller & Wächter 2011,
-// Mora 2011, Áfra 2012). Both index arrays are partitioned in place: memory is O(R + T), known in advance.
+// Mora 2011, Áfra 2012). The ray records and the triangle index array are partitioned in place: memory is O(R + T), known in
+// advance.
 
 #include <cstddef>
 #include <cstdint>

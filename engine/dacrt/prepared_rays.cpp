@@ -13,8 +13,6 @@ namespace {
 constexpr size_t kPadding = 16;
 }  // namespace
 
-float safe_reciprocal(float d) { return 1.f / d; }
-
 void PreparedRays::prepare(const RayStream& rays, int threads) {
   const size_t n = rays.size();
   for (const auto* v : {&rays.oy, &rays.oz, &rays.dx, &rays.dy, &rays.dz, &rays.tmin, &rays.tmax}) {
@@ -49,9 +47,11 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
     for (size_t i = begin; i < end; ++i) {
       const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
       r.ox[i] = rays.ox[i]; r.oy[i] = rays.oy[i]; r.oz[i] = rays.oz[i];
-      r.ix[i] = safe_reciprocal(dx);
-      r.iy[i] = safe_reciprocal(dy);
-      r.iz[i] = safe_reciprocal(dz);
+      // Plain IEEE reciprocals: +-0 (and denormals) give +-inf, which the slab test (kernels_impl.h) multiplies
+      // only by offsets it has made non-zero, and which the watertight shear turns into an exact 0.
+      r.ix[i] = 1.f / dx;
+      r.iy[i] = 1.f / dy;
+      r.iz[i] = 1.f / dz;
       r.tmin[i] = rays.tmin[i];
       r.thit[i] = rays.tmax[i];
       r.prim[i] = HitStream::kNoHit;

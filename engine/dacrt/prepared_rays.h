@@ -34,10 +34,6 @@ class PreparedRays {
   float max_abs_origin_ = 0.f;
 };
 
-/// 1/d in IEEE arithmetic: +-0 (and denormals whose reciprocal overflows) give +-inf, which the slab test
-/// (kernels_impl.h) multiplies only by offsets it has made non-zero, and the shear turns into an exact 0.
-float safe_reciprocal(float d);
-
 /// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).
 template <class Body>
 void for_blocks(size_t n, int threads, const Body& body);

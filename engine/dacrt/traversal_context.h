@@ -1,6 +1,6 @@
 #pragma once
 // What one recursion (one chunk of the ray stream) carries down: read-only scene data and kernels, its own
-// index arrays and sample buffer, and its own statistics (merged after the chunk, no atomics).
+// triangle index array, mask words and sample buffer, and its own statistics (merged after the chunk, no atomics).
 
 #include <cstdint>
 

@@ -2,8 +2,8 @@
 // Ray and hit streams in structure-of-arrays form (after pbrt-v4 wavefront/workqueue.h): the tracers read each
 // component as a contiguous float array, which is what SIMD filtering over rays wants.
 //
-// Memory: a RayStream costs 32 bytes per ray and a HitStream 8; the DACRT tracers add 20 bytes of their own
-// per ray (reciprocal direction and two index arrays), 60 bytes per ray in flight in all.
+// Memory: a RayStream costs 32 bytes per ray and a HitStream 8; the DACRT tracers add a 40-byte working record
+// per ray (engine/dacrt/prepared_rays.h), 80 bytes per ray in flight in all.
 
 #include <cstdint>
 #include <limits>

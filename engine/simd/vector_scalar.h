@@ -34,7 +34,7 @@ struct ScalarIsa {
   static F sub(F a, F b) { return {a.v - b.v}; }
   static F mul(F a, F b) { return {a.v * b.v}; }
   static F div(F a, F b) { return {a.v / b.v}; }
-  // min/max are only applied to non-NaN values in the kernels (the reciprocal is zero-fixed, engine/dacrt).
+  // min/max are only applied to non-NaN values in the kernels (the slab test never forms 0 * inf, engine/dacrt).
   static F min(F a, F b) { return {a.v < b.v ? a.v : b.v}; }
   static F max(F a, F b) { return {a.v > b.v ? a.v : b.v}; }
   static F abs(F a) { float r = a.v; uint32_t u; std::memcpy(&u, &r, 4); u &= 0x7fffffffu; std::memcpy(&r, &u, 4); return {r}; }

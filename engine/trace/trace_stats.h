@@ -17,7 +17,7 @@ struct TraceStats {
   uint64_t sampled_rays = 0;
   uint64_t median_fallbacks = 0;     ///< splits that fell back to an object median to keep depth bounded
   uint32_t max_depth = 0;
-  double setup_ms = 0;               ///< per-call preparation: ray reciprocals, index arrays, root bounds
+  double setup_ms = 0;               ///< per-call preparation: validation and the working ray records
   double traverse_ms = 0;            ///< the recursion (or Embree's traversal)
   double trace_ms = 0;               ///< wall time of the whole call
 

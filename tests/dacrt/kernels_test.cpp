@@ -123,7 +123,7 @@ class HandRays {
   void add(const Vec3f& o, const Vec3f& d, float tmin, float thit, bool keep, const std::string& label) {
     ASSERT_FALSE(padded_) << "add() after arrays()";
     ox_.push_back(o.x); oy_.push_back(o.y); oz_.push_back(o.z);
-    ix_.push_back(safe_reciprocal(d.x)); iy_.push_back(safe_reciprocal(d.y)); iz_.push_back(safe_reciprocal(d.z));
+    ix_.push_back(1.f / d.x); iy_.push_back(1.f / d.y); iz_.push_back(1.f / d.z);  // as PreparedRays
     tmin_.push_back(tmin);
     thit_.push_back(thit);
     prim_.push_back(HitStream::kNoHit);
@@ -459,7 +459,7 @@ TEST_P(KernelIsaTest, CountSampleHitsMatchesAScalarRecount) {
     for (int i = 0; i < count; ++i) {
       s.ox[i] = coord(rng); s.oy[i] = coord(rng); s.oz[i] = coord(rng);
       const float d[3] = {i % 5 == 0 ? 0.f : normal(rng), i % 7 == 0 ? -0.f : normal(rng), normal(rng)};
-      s.ix[i] = safe_reciprocal(d[0]); s.iy[i] = safe_reciprocal(d[1]); s.iz[i] = safe_reciprocal(d[2]);
+      s.ix[i] = 1.f / d[0]; s.iy[i] = 1.f / d[1]; s.iz[i] = 1.f / d[2];
       s.tmin[i] = i % 3 == 0 ? 0.f : 0.5f * u01(rng);
       s.thit[i] = i % 4 == 0 ? kInf : (i % 11 == 0 ? kOccludedThit : 1.f + 5.f * u01(rng));
     }

@@ -243,20 +243,11 @@ TEST(GltfErrors, CorruptedFilesLoadOrThrowSceneErrorNeverAnythingElse) {
   SplitMix64 rng(2024);
   for (const bool glb : {true, false}) {
     const std::string original = glb ? w.write_glb(dir, "original.glb") : w.write_embedded(dir, "original.gltf");
-    std::ifstream in(original, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = scene_testing::read_bytes(original);
     int loaded = 0;
     for (int trial = 0; trial < 200; ++trial) {
-      std::string damaged = bytes;
-      const int flips = 1 + int(rng.next() % 4);
-      for (int f = 0; f < flips; ++f) {
-        // JSON damage is more interesting with characters that keep it almost valid.
-        const char* json_chars = "0123456789-.e\"[]{},:";
-        damaged[rng.next() % damaged.size()] = glb ? char(rng.next()) : json_chars[rng.next() % 20];
-      }
-      if (rng.next() % 10 == 0) damaged.resize(rng.next() % damaged.size());
       const std::string path = dir.file(glb ? "damaged.glb" : "damaged.gltf");
-      write_text(path, damaged);
+      write_text(path, scene_testing::damaged_copy(bytes, glb, rng));
       try {
         const LoadedScene s = load_gltf_geometry(path);
         EXPECT_NO_THROW(validate_mesh(s.mesh, path));

@@ -243,19 +243,11 @@ TEST(RenderSceneLoader, DamagedFilesLoadConsistentlyOrThrowSceneErrorNeverAnythi
   for (const bool glb : {true, false}) {
     const std::string original = glb ? w.write_glb(dir, "original.glb") : w.write_embedded(dir, "original.gltf");
     expect_consistent(load_render_scene(original));
-    std::ifstream in(original, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = st::read_bytes(original);
     int loaded = 0;
     for (int trial = 0; trial < 200; ++trial) {
-      std::string damaged = bytes;
-      const int flips = 1 + int(rng.next() % 4);
-      for (int f = 0; f < flips; ++f) {
-        const char* json_chars = "0123456789-.e\"[]{},:";
-        damaged[rng.next() % damaged.size()] = glb ? char(rng.next()) : json_chars[rng.next() % 20];
-      }
-      if (rng.next() % 10 == 0) damaged.resize(rng.next() % damaged.size());
       const std::string path = dir.file(glb ? "damaged.glb" : "damaged.gltf");
-      st::write_text(path, damaged);
+      st::write_text(path, st::damaged_copy(bytes, glb, rng));
       try {
         const RenderScene s = load_render_scene(path);
         SCOPED_TRACE("trial " + std::to_string(trial));

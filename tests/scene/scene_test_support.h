@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/procedural_random.h"
 #include "scene/triangle_mesh.h"
 
 namespace dacrt::scene_testing {
@@ -224,6 +225,25 @@ inline void expect_near(const Vec3f& actual, const Vec3f& expected, float tolera
   EXPECT_NEAR(actual.x, expected.x, tolerance);
   EXPECT_NEAR(actual.y, expected.y, tolerance);
   EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
+/// The whole contents of a file.
+inline std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A randomly damaged copy of a glTF file's bytes: 1-4 bytes replaced (in JSON, by characters that keep it
+/// almost valid, which reaches deeper into the loader), and one time in ten truncated.
+inline std::string damaged_copy(const std::string& bytes, bool glb, SplitMix64& rng) {
+  std::string damaged = bytes;
+  const int flips = 1 + int(rng.next() % 4);
+  for (int f = 0; f < flips; ++f) {
+    const char* json_chars = "0123456789-.e\"[]{},:";
+    damaged[rng.next() % damaged.size()] = glb ? char(rng.next()) : json_chars[rng.next() % 20];
+  }
+  if (rng.next() % 10 == 0) damaged.resize(rng.next() % damaged.size());
+  return damaged;
 }
 
 }  // namespace dacrt::scene_testing
