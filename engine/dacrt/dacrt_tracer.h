@@ -24,7 +24,6 @@ class DacrtTracer final : public Tracer {
   TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) override;
 
   const DacrtConfig& config() const { return options_.dacrt; }
-  const KernelTable& kernels() const { return kernels_; }
 
  private:
   /// Prepares the records and runs the recursion; the caller writes the results back.

@@ -1,5 +1,9 @@
 #include "dacrt/prepared_rays.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -11,6 +15,21 @@ namespace dacrt {
 namespace {
 // Records are padded so that the kernels may load a whole vector at the last partial group.
 constexpr size_t kPadding = 16;
+
+/// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).
+template <class Body>
+void for_blocks(size_t n, int threads, const Body& body) {
+  constexpr size_t kBlock = 65536;
+  if (threads <= 1 || n <= kBlock) {
+    body(size_t(0), n);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kBlock),
+                      [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end()); });
+  });
+}
 }  // namespace
 
 void PreparedRays::prepare(const RayStream& rays, int threads) {

@@ -34,10 +34,5 @@ class PreparedRays {
   float max_abs_origin_ = 0.f;
 };
 
-/// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).
-template <class Body>
-void for_blocks(size_t n, int threads, const Body& body);
-
 }  // namespace dacrt
 
-#include "dacrt/prepared_rays_impl.h"
