@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   }
 
   install_interrupt_handler();
+  options.settings.cancel = interrupt_flag();  // every render of the run, the sweep's included
   try {
     return options.sweep.enabled ? run_sweep_command(options) : run_render(options);
   } catch (const RenderCancelled&) {

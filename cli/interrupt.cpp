@@ -6,10 +6,11 @@ namespace dacrt::cli {
 namespace {
 
 // Only a lock-free atomic flag may be written from a signal handler (C++20 [support.signal]).
-volatile std::sig_atomic_t interrupted = 0;
+std::atomic<bool> interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void on_interrupt(int) {
-  interrupted = 1;
+  interrupted.store(true, std::memory_order_relaxed);
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process even if a phase takes long
 }
 
@@ -17,6 +18,8 @@ extern "C" void on_interrupt(int) {
 
 void install_interrupt_handler() { std::signal(SIGINT, on_interrupt); }
 
-bool interrupt_requested() { return interrupted != 0; }
+bool interrupt_requested() { return interrupted.load(std::memory_order_relaxed); }
+
+const std::atomic<bool>* interrupt_flag() { return &interrupted; }
 
 }  // namespace dacrt::cli

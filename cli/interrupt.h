@@ -1,6 +1,8 @@
 #pragma once
-// Ctrl-C cancels a render cleanly: the first SIGINT sets a flag that the progress callback turns into
-// "cancel" (render() then throws RenderCancelled within one phase); a second SIGINT kills the process as usual.
+// Ctrl-C cancels a render cleanly: the first SIGINT raises a flag that render() polls as RenderSettings::cancel
+// (it then throws RenderCancelled within a fraction of a second); a second SIGINT kills the process as usual.
+
+#include <atomic>
 
 namespace dacrt::cli {
 
@@ -9,5 +11,8 @@ void install_interrupt_handler();
 
 /// Whether SIGINT has arrived since install_interrupt_handler().
 bool interrupt_requested();
+
+/// The flag behind interrupt_requested(), for RenderSettings::cancel.
+const std::atomic<bool>* interrupt_flag();
 
 }  // namespace dacrt::cli

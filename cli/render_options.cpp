@@ -156,7 +156,7 @@ std::string render_usage() {
       "                  describe the reference render\n"
       "  --help, --version\n"
       "Exit status: 0 on success, 2 for bad arguments, 1 for errors in the scene, images or rendering,\n"
-      "130 when interrupted (Ctrl-C cancels the render at the next phase).\n";
+      "130 when interrupted (Ctrl-C cancels the render at once, wherever it is).\n";
 }
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {

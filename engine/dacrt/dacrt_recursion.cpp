@@ -7,6 +7,12 @@
 namespace dacrt {
 namespace {
 
+/// Tracer::set_cancel_flag's flag, polled with one relaxed load: once it reads true, every node still to be
+/// visited returns at once, and no ancestor filters its rays again for its second child on the way out.
+bool cancelled(const TraversalContext& ctx) {
+  return ctx.cancel != nullptr && ctx.cancel->load(std::memory_order_relaxed);
+}
+
 void trace_leaf(TraversalContext& ctx, size_t ray_begin, size_t ray_count, const uint32_t* tri_ids,
                 size_t tri_count) {
   ++ctx.stats.leaves;
@@ -28,6 +34,7 @@ size_t filter_into(TraversalContext& ctx, const BBox3f& box, size_t ray_begin, s
 
 void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
                 const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth) {
+  if (cancelled(ctx)) return;  // one load per node, against at least a leaf's worth of ray/triangle tests
   ++ctx.stats.nodes;
   if (depth > ctx.stats.max_depth) ctx.stats.max_depth = depth;
   if (ray_count < size_t(ctx.config.leaf_max_rays) || tri_count < size_t(ctx.config.leaf_max_triangles)) {
@@ -38,6 +45,7 @@ void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint3
   uint32_t* left_tris = tri_ids;
   uint32_t* right_tris = tri_ids + split.left.triangle_count;
   for (int visit = 0; visit < 2; ++visit) {
+    if (cancelled(ctx)) return;  // before the filter, which may cost millions of ray tests near the root
     const bool left = (visit == 0) == split.left_first;
     const ChildNode& child = left ? split.left : split.right;
     // The child's rays are a prefix of the node's range: the first child's recursion only reorders within it,
@@ -56,6 +64,7 @@ void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint3
 }
 
 void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids) {
+  if (cancelled(ctx)) return;
   const size_t root_rays = filter_into(ctx, ctx.soup.scene_bounds, ray_begin, ray_count);
   if (root_rays > 0) {
     trace_node(ctx, ray_begin, root_rays, tri_ids, ctx.soup.hittable.size(), ctx.soup.scene_bounds, ctx.soup.centroid_bounds, 0);

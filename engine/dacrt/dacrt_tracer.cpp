@@ -32,14 +32,17 @@ DacrtTracer::DacrtTracer(std::string name, const TracerOptions& options)
 void DacrtTracer::set_scene(const TriangleMesh& mesh) {
   const auto start = Clock::now();
   validate_mesh(mesh, name_ + " scene");
-  soup_ = TriangleSoup::from_mesh(mesh);
+  if (cancel_requested()) return;
+  TriangleSoup soup = TriangleSoup::from_mesh(mesh, cancel_flag());
+  if (cancel_requested()) return;  // the soup may be incomplete: the previous scene stays
+  soup_ = std::move(soup);
   build_ms_ = ms_since(start);
 }
 
 TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) {
   const auto start = Clock::now();
   TraceStats stats = trace(rays, false);
-  prepared_.write_hits(hits, options_.threads);
+  prepared_.write_hits(hits, options_.threads, cancel_flag());
   stats.trace_ms = ms_since(start);
   return stats;
 }
@@ -47,7 +50,7 @@ TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) {
 TraceStats DacrtTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
   const auto start = Clock::now();
   TraceStats stats = trace(rays, true);
-  prepared_.write_occlusion(occluded, options_.threads);
+  prepared_.write_occlusion(occluded, options_.threads, cancel_flag());
   stats.trace_ms = ms_since(start);
   return stats;
 }
@@ -56,9 +59,9 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   const auto start = Clock::now();
   TraceStats stats;
   stats.rays = rays.size();
-  prepared_.prepare(rays, options_.threads);
+  prepared_.prepare(rays, options_.threads, cancel_flag());
   const size_t n = rays.size();
-  if (n == 0 || soup_.hittable.empty()) {
+  if (n == 0 || soup_.hittable.empty() || cancel_requested()) {
     stats.setup_ms = ms_since(start);
     return stats;
   }
@@ -83,7 +86,7 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
     tri_ids = soup_.hittable;
     auto ctx = std::make_unique<TraversalContext>(TraversalContext{kernels_, options_.dacrt, soup_,
                                                                    prepared_.arrays(), inside_bits_.data() + begin / 64,
-                                                                   absolute_padding, any_hit, {}, {}});
+                                                                   absolute_padding, any_hit, cancel_flag(), {}, {}});
     trace_chunk(*ctx, begin, end - begin, tri_ids.data());
     std::lock_guard lock(stats_mutex);
     stats.merge_counters(ctx->stats);

@@ -16,23 +16,30 @@ namespace {
 // Records are padded so that the kernels may load a whole vector at the last partial group.
 constexpr size_t kPadding = 16;
 
-/// Runs body(begin, end) over [0, n) in blocks, on `threads` threads (inline when 1 or n is small).
+/// Runs body(begin, end) over [0, n) in blocks of at most kBlock, on `threads` threads (inline when 1 or n is
+/// small), skipping the blocks not yet started once `cancel` (may be null) reads true.
 template <class Body>
-void for_blocks(size_t n, int threads, const Body& body) {
+void for_blocks(size_t n, int threads, const std::atomic<bool>* cancel, const Body& body) {
   constexpr size_t kBlock = 65536;
+  auto run = [&](size_t begin, size_t end) {
+    for (size_t b = begin; b < end; b += kBlock) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
+      body(b, std::min(end, b + kBlock));
+    }
+  };
   if (threads <= 1 || n <= kBlock) {
-    body(size_t(0), n);
+    run(0, n);
     return;
   }
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kBlock),
-                      [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end()); });
+                      [&](const tbb::blocked_range<size_t>& r) { run(r.begin(), r.end()); });
   });
 }
 }  // namespace
 
-void PreparedRays::prepare(const RayStream& rays, int threads) {
+void PreparedRays::prepare(const RayStream& rays, int threads, const std::atomic<bool>* cancel) {
   const size_t n = rays.size();
   for (const auto* v : {&rays.oy, &rays.oz, &rays.dx, &rays.dy, &rays.dz, &rays.tmin, &rays.tmax}) {
     if (v->size() != n) throw RayError("ray stream components have different lengths");
@@ -60,7 +67,7 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
   bool any_bad = false;
   // Validation rides along with the copy (one pass, on every thread); a bad ray sends us to validate_rays,
   // which finds the first one and throws with its index.
-  for_blocks(n, threads, [&](size_t begin, size_t end) {
+  for_blocks(n, threads, cancel, [&](size_t begin, size_t end) {
     float local_max = 0.f;
     bool bad = false;
     for (size_t i = begin; i < end; ++i) {
@@ -90,9 +97,9 @@ void PreparedRays::prepare(const RayStream& rays, int threads) {
   if (any_bad) validate_rays(rays);
 }
 
-void PreparedRays::write_hits(HitStream& hits, int threads) const {
+void PreparedRays::write_hits(HitStream& hits, int threads, const std::atomic<bool>* cancel) const {
   hits.resize(size_);
-  for_blocks(size_, threads, [&](size_t begin, size_t end) {
+  for_blocks(size_, threads, cancel, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       hits.t[arrays_.ray[i]] = arrays_.thit[i];
       hits.prim[arrays_.ray[i]] = arrays_.prim[i];
@@ -100,9 +107,9 @@ void PreparedRays::write_hits(HitStream& hits, int threads) const {
   });
 }
 
-void PreparedRays::write_occlusion(OcclusionStream& occluded, int threads) const {
+void PreparedRays::write_occlusion(OcclusionStream& occluded, int threads, const std::atomic<bool>* cancel) const {
   occluded.resize(size_);
-  for_blocks(size_, threads, [&](size_t begin, size_t end) {
+  for_blocks(size_, threads, cancel, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) occluded[arrays_.ray[i]] = arrays_.prim[i] != HitStream::kNoHit;
   });
 }

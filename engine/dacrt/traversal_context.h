@@ -1,7 +1,9 @@
 #pragma once
 // What one recursion (one chunk of the ray stream) carries down: read-only scene data and kernels, its own
 // triangle index array, mask words and sample buffer, and its own statistics (merged after the chunk, no atomics).
+// The caller's cancel flag is the one thing it reads that another thread may write.
 
+#include <atomic>
 #include <cstdint>
 
 #include "dacrt/dacrt_config.h"
@@ -19,6 +21,7 @@ struct TraversalContext {
   uint64_t* inside_bits;     ///< one bit per ray of the chunk: classify_rays' output, partition_rays' input
   float absolute_padding;    ///< conservative_box.h: scale of the watertight test's tolerance
   bool any_hit;
+  const std::atomic<bool>* cancel;  ///< Tracer::set_cancel_flag's flag, or nullptr; polled by every node
   TraceStats stats;
   SampleRays samples;
 };

@@ -8,13 +8,14 @@ bool is_degenerate_triangle(const Vec3f& a, const Vec3f& b, const Vec3f& c) {
   return uy * vz - uz * vy == 0.0 && uz * vx - ux * vz == 0.0 && ux * vy - uy * vx == 0.0;
 }
 
-TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh) {
+TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh, const std::atomic<bool>* cancel) {
   TriangleSoup soup;
   const size_t n = mesh.triangle_count();
   soup.vertices.resize(9 * n);
   soup.bounds.resize(n);
   soup.centroids.resize(n);
   for (size_t i = 0; i < n; ++i) {
+    if (i % 65536 == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
     BBox3f box;
     for (int c = 0; c < 3; ++c) {
       const Vec3f p = mesh.vertex(i, c);

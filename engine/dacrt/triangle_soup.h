@@ -3,6 +3,7 @@
 // leaf broadcasts), and each triangle's bounds and bounds centroid (what the binning reads). It is derived from
 // the mesh in one linear pass and holds no hierarchy: DACRT keeps no acceleration structure.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +24,9 @@ struct TriangleSoup {
   BBox3f centroid_bounds;  ///< of the hittable triangles
 
   size_t size() const { return bounds.size(); }
-  static TriangleSoup from_mesh(const TriangleMesh& mesh);
+  /// `cancel` (Tracer::set_cancel_flag's flag, may be null) is polled every 65,536 triangles; once it is seen
+  /// raised, the soup returned is incomplete and the caller discards it.
+  static TriangleSoup from_mesh(const TriangleMesh& mesh, const std::atomic<bool>* cancel = nullptr);
 };
 
 /// Exact: the edge differences of floats and their products are exact in double, so the cross product is 0

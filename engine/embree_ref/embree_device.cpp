@@ -44,13 +44,20 @@ void EmbreeDevice::throw_if_error(const char* during) {
   {
     std::lock_guard lock(mutex_);
     text = std::string("embree: ") + during + ": " + error_name(code_) + ": " + message_;
+  }
+  clear_error();
+  throw std::runtime_error(text);
+}
+
+void EmbreeDevice::clear_error() {
+  {
+    std::lock_guard lock(mutex_);
     raised_.store(false, std::memory_order_relaxed);
     code_ = RTC_ERROR_NONE;
     message_.clear();
   }
   // rtcGetDeviceError also keeps a per-thread code; clear it so a later check on this thread starts clean.
   rtcGetDeviceError(device_);
-  throw std::runtime_error(text);
 }
 
 SceneHandle& SceneHandle::operator=(SceneHandle&& other) noexcept {

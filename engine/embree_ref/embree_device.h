@@ -26,6 +26,8 @@ class EmbreeDevice {
   /// Throws std::runtime_error("embree: <during>: <code>: <Embree's message>") if Embree reported an error since
   /// the last check, and clears it. Cheap when there is none (one relaxed atomic load).
   void throw_if_error(const char* during);
+  /// Forgets any recorded error: for a call the caller cancelled, whose RTC_ERROR_CANCELLED is no failure.
+  void clear_error();
 
  private:
   static void on_error(void* self, RTCError code, const char* message);

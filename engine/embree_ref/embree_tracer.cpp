@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <limits>
@@ -58,6 +59,12 @@ void load_ray(const RayStream& rays, size_t i, RTCRay& ray) {
   ray.flags = 0;
 }
 
+/// RTCProgressMonitorFunction for a BVH build: false stops it (rtcCommitScene then reports RTC_ERROR_CANCELLED).
+/// Embree may call it from several build threads at once; a relaxed load is all it does.
+bool keep_building(void* cancel_flag, double /*fraction*/) {
+  return !static_cast<const std::atomic<bool>*>(cancel_flag)->load(std::memory_order_relaxed);
+}
+
 template <typename T>
 T* require(T* handle, EmbreeDevice& device, const char* during) {
   device.throw_if_error(during);
@@ -74,15 +81,19 @@ struct EmbreeTracer::Impl {
   }
 
   /// Calls trace_chunk(buffer, begin, end) for consecutive pieces of [0, n) of at most chunk_rays rays, in
-  /// parallel when threads > 1. Each task allocates one buffer of Records for all the chunks it runs.
+  /// parallel when threads > 1. Each task allocates one buffer of Records for all the chunks it runs. Once
+  /// `cancel` (may be null) reads true, the chunks not yet started are skipped.
   template <typename Record, typename TraceChunk>
-  void for_each_chunk(size_t n, const TraceChunk& trace_chunk) {
+  void for_each_chunk(size_t n, const std::atomic<bool>* cancel, const TraceChunk& trace_chunk) {
     const size_t chunk = static_cast<size_t>(embree.chunk_rays);
     const size_t chunk_count = (n + chunk - 1) / chunk;
     if (chunk_count == 0) return;
     auto run = [&](size_t first, size_t last) {
       std::vector<Record> buffer(chunk);
-      for (size_t c = first; c < last; ++c) trace_chunk(buffer.data(), c * chunk, std::min(n, (c + 1) * chunk));
+      for (size_t c = first; c < last; ++c) {
+        if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
+        trace_chunk(buffer.data(), c * chunk, std::min(n, (c + 1) * chunk));
+      }
     };
     if (!arena || chunk_count <= 1) {
       run(0, chunk_count);
@@ -114,6 +125,7 @@ EmbreeTracer::~EmbreeTracer() = default;
 void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
   const auto start = Clock::now();
   validate_mesh(mesh, "embree scene");
+  if (cancel_requested()) return;  // the previous scene stays (Tracer::set_cancel_flag)
   EmbreeDevice& device = impl_->device;
   SceneHandle scene(rtcNewScene(device.get()));  // owned before any check can throw
   require(scene.get(), device, "rtcNewScene");
@@ -141,7 +153,18 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
     rtcAttachGeometry(scene.get(), geometry.get());  // the scene takes its own reference; ours goes with `geometry`
     device.throw_if_error("attaching the triangle geometry");
   }
+  // With a cancel flag, the build asks it at every progress step (Embree's builders report as they go).
+  const std::atomic<bool>* cancel = cancel_flag();
+  if (cancel != nullptr) {
+    rtcSetSceneProgressMonitorFunction(scene.get(), keep_building, const_cast<std::atomic<bool>*>(cancel));
+  }
   tbb::task_arena(impl_->threads).execute([&] { rtcCommitScene(scene.get()); });
+  if (cancel_requested()) {
+    // Stopped (RTC_ERROR_CANCELLED, not an error of ours) or finished just as the flag rose: either way the
+    // previous scene stays in place (Tracer::set_cancel_flag).
+    device.clear_error();
+    return;
+  }
   device.throw_if_error("rtcCommitScene");
 
   impl_->scene = std::move(scene);
@@ -155,7 +178,7 @@ TraceStats EmbreeTracer::trace_closest(const RayStream& rays, HitStream& hits) {
   const size_t n = rays.size();
   hits.resize(n);
 
-  impl_->for_each_chunk<RTCRayHit>(n, [&](RTCRayHit* buffer, size_t begin, size_t end) {
+  impl_->for_each_chunk<RTCRayHit>(n, cancel_flag(), [&](RTCRayHit* buffer, size_t begin, size_t end) {
     const size_t count = end - begin;
     for (size_t k = 0; k < count; ++k) {
       load_ray(rays, begin + k, buffer[k].ray);
@@ -187,7 +210,7 @@ TraceStats EmbreeTracer::trace_any(const RayStream& rays, OcclusionStream& occlu
   const size_t n = rays.size();
   occluded.resize(n);
 
-  impl_->for_each_chunk<RTCRay>(n, [&](RTCRay* buffer, size_t begin, size_t end) {
+  impl_->for_each_chunk<RTCRay>(n, cancel_flag(), [&](RTCRay* buffer, size_t begin, size_t end) {
     const size_t count = end - begin;
     for (size_t k = 0; k < count; ++k) load_ray(rays, begin + k, buffer[k]);
     RTCIntersectContext context;

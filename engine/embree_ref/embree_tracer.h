@@ -44,7 +44,8 @@ class EmbreeTracer final : public Tracer {
 
   std::string_view name() const override { return "embree"; }
   /// Validates the mesh (SceneError), copies it into Embree buffers and commits a BVH (RTC_BUILD_QUALITY_MEDIUM).
-  /// Replaces any previous scene; if anything throws, the previous scene stays in place.
+  /// Replaces any previous scene; if anything throws, or the cancel flag (Tracer::set_cancel_flag) stops the
+  /// build through Embree's progress monitor, the previous scene stays in place.
   void set_scene(const TriangleMesh& mesh) override;
   /// Wall time of the last set_scene, validation, copy and commit included.
   double build_ms() const override { return build_ms_; }

@@ -36,13 +36,20 @@ OIIO::ImageSpec read_config() {
   return config;
 }
 
-/// The converters below handle flat 2D images; volumes and deep (per-sample) images are refused by name.
+/// The converters below handle flat 2D images; volumes and deep (per-sample) images are refused by name, and so
+/// are images whose declared size is over the limits (image_io.h): this runs after the header is read and
+/// before any pixel buffer is allocated.
 void require_flat_image(const OIIO::ImageSpec& spec, const std::string& name) {
   if (spec.deep) fail(name, "deep images are not supported");
   if (spec.depth > 1) fail(name, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     fail(name, "the image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
                    std::to_string(spec.nchannels) + " channels)");
+  const int64_t pixels = int64_t(spec.width) * int64_t(spec.height);
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide || pixels > kMaxImagePixels)
+    fail(name, "its declared size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                   " is over the limit of " + std::to_string(kMaxImageSide) + " pixels a side and " +
+                   std::to_string(kMaxImagePixels) + " pixels in all");
 }
 
 /// The OpenImageIO format name for the file signature at the start of `bytes`, or nullptr. The signatures are

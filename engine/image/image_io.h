@@ -11,9 +11,17 @@
 
 namespace dacrt {
 
+/// The largest image the readers accept: at most kMaxImageSide pixels a side and kMaxImagePixels in all,
+/// checked against the size the file declares before anything is allocated, so that a damaged header claiming
+/// 100000 x 100000 pixels is refused rather than allocated. 2^28 pixels is 16384 x 16384, the largest image
+/// render() makes, so any render can be read back (dacrt-render --reference).
+inline constexpr int kMaxImageSide = 65536;
+inline constexpr int64_t kMaxImagePixels = int64_t(1) << 28;
+
 /// Reads any format OpenImageIO knows (PNG, JPEG, EXR, HDR, ...) into RGBA float: 8/16-bit values scaled to
 /// [0, 1] as stored (no colour-space conversion), 1-3 channel images expanded (grey to rgb, alpha 1).
-/// Throws ImageError naming the file and OpenImageIO's reason.
+/// Throws ImageError naming the file and OpenImageIO's reason, or the declared size when it is over the limits
+/// above.
 ImageRGBA read_image(const std::string& path);
 /// The same from bytes in memory (an image embedded in a .glb or a data URI); `name` is used in errors and
 /// to guess the format.

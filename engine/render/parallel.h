@@ -1,8 +1,10 @@
 #pragma once
 // Deterministic data parallelism for the shading passes: loops over fixed-size blocks (so per-block partial
 // results never depend on the thread count) and a stable compaction (the kept elements keep their order).
-// With one thread everything runs on the calling thread, without TBB.
+// With one thread everything runs on the calling thread, without TBB. Every block first polls the render's
+// cancel flag, so a cancelled render leaves any loop within one block.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -11,6 +13,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "render/cancellation.h"
+
 namespace dacrt {
 
 class ParallelRunner {
@@ -18,22 +22,30 @@ class ParallelRunner {
   /// Elements per block: large enough to amortise scheduling, small enough to balance 16M-path waves.
   static constexpr size_t kBlock = 4096;
 
-  explicit ParallelRunner(int threads) : threads_(threads < 1 ? 1 : threads), arena_(threads_) {}
+  /// `cancel`: the render's cancel flag (nullptr: none), polled before every block.
+  explicit ParallelRunner(int threads, const std::atomic<bool>* cancel = nullptr)
+      : threads_(threads < 1 ? 1 : threads), cancel_(cancel), arena_(threads_) {}
 
   int threads() const { return threads_; }
 
   /// body(begin, end) over [0, n) in blocks of kBlock (the last may be shorter), in any order across threads.
+  /// Throws RenderCancelled (from whichever thread sees it first; TBB carries it to the caller) once the
+  /// cancel flag is raised; the blocks not yet started are then skipped.
   template <typename Body>
   void for_blocks(size_t n, const Body& body) {
     if (n == 0) return;
     if (threads_ == 1) {
-      for (size_t b = 0; b < n; b += kBlock) body(b, b + kBlock < n ? b + kBlock : n);
+      for (size_t b = 0; b < n; b += kBlock) {
+        throw_if_cancelled(cancel_);
+        body(b, b + kBlock < n ? b + kBlock : n);
+      }
       return;
     }
     const size_t blocks = (n + kBlock - 1) / kBlock;
     arena_.execute([&] {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks, 1), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t b = r.begin(); b != r.end(); ++b) {
+          throw_if_cancelled(cancel_);
           const size_t begin = b * kBlock;
           body(begin, begin + kBlock < n ? begin + kBlock : n);
         }
@@ -90,6 +102,7 @@ class ParallelRunner {
 
  private:
   int threads_;
+  const std::atomic<bool>* cancel_;
   tbb::task_arena arena_;
 };
 

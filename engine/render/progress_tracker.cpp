@@ -5,6 +5,7 @@
 namespace dacrt {
 
 void ProgressTracker::report(size_t step, const char* phase, int bounce) {
+  throw_if_cancelled(cancel_);
   if (!callback_) return;
   RenderProgress p;
   // steps_ + 1 in the denominator keeps every phase below the 1 that "done" reports.

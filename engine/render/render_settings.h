@@ -4,10 +4,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "dacrt/dacrt_config.h"
 #include "math/vec3.h"
+#include "scene/camera_pose.h"
 
 namespace dacrt {
 
@@ -20,6 +22,7 @@ struct RenderSettings {
   uint64_t seed = 1;
   int threads = 1;
   int camera = -1;              ///< index into RenderScene::cameras; -1: the first, or a default framing camera
+  std::optional<CameraPose> camera_pose;  ///< a pose of the job's own; when set, `camera` must be -1
   Vec3f environment{0.f, 0.f, 0.f};  ///< constant environment radiance (linear RGB)
   std::string environment_map;  ///< optional equirectangular image (EXR/HDR/PNG), multiplied by `environment`
                                 ///< when that is non-zero, else used as is
@@ -30,6 +33,10 @@ struct RenderSettings {
   /// records included (2.3 GiB for the default 2^24). The image does not depend on it: random numbers are keyed
   /// per path and hits per ray.
   uint64_t max_paths_per_wave = uint64_t(1) << 24;
+  /// The caller's cancel flag (nullptr: none), which it may raise from any thread: render() then throws
+  /// RenderCancelled wherever it is, within a fraction of a second (cancellation.h). The flag must outlive the
+  /// call.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Where a render is: the phase names "build" (the tracer's set_scene, fraction 0), then "trace" and "shade" per
@@ -42,7 +49,8 @@ struct RenderProgress {
 };
 
 /// Called from the rendering thread at every phase change; return false to cancel (render() then throws
-/// RenderCancelled within one phase).
+/// RenderCancelled at once). To cancel from another thread in the middle of a phase, raise
+/// RenderSettings::cancel instead.
 using ProgressCallback = std::function<bool(const RenderProgress&)>;
 
 }  // namespace dacrt

@@ -47,7 +47,16 @@ Json dacrt_json(const DacrtConfig& c) {
   };
 }
 
+Json vec3_json(const Vec3f& v) { return Json::array({v.x, v.y, v.z}); }
+
 Json job_json(const RenderSettings& s) {
+  Json pose = nullptr;  // null: the camera came from `camera` (an index, or -1 for the default)
+  if (s.camera_pose) {
+    pose = Json{{"eye", vec3_json(s.camera_pose->eye)},
+                {"target", vec3_json(s.camera_pose->target)},
+                {"up", vec3_json(s.camera_pose->up)},
+                {"vertical_fov_degrees", s.camera_pose->vertical_fov_degrees}};
+  }
   return Json{
       {"width", s.width},
       {"height", s.height},
@@ -57,7 +66,8 @@ Json job_json(const RenderSettings& s) {
       {"seed", s.seed},
       {"threads", s.threads},
       {"camera", s.camera},
-      {"environment", Json::array({s.environment.x, s.environment.y, s.environment.z})},
+      {"camera_pose", pose},
+      {"environment", vec3_json(s.environment)},
       {"environment_map", s.environment_map},
       {"aovs", s.aovs},
       {"force_all_effects", s.force_all_effects},

@@ -69,6 +69,10 @@ void validate_settings(const RenderSettings& s) {
 }
 
 CameraPose choose_camera(const RenderScene& scene, const RenderSettings& settings) {
+  if (settings.camera_pose) {
+    if (settings.camera >= 0) throw std::invalid_argument("camera: give an index or a pose, not both");
+    return *settings.camera_pose;  // PinholeCamera checks it
+  }
   if (settings.camera >= 0) {
     if (size_t(settings.camera) >= scene.cameras.size()) {
       throw std::invalid_argument("camera: index " + std::to_string(settings.camera) + " but the scene has " +
@@ -161,20 +165,22 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   const uint64_t waves = (paths + wave_paths - 1) / wave_paths;
   stats.waves = waves;
   const size_t steps_per_wave = 2 * size_t(effects.max_depth + 1);
-  ProgressTracker tracker(progress, 1 + size_t(waves) * steps_per_wave);
+  ProgressTracker tracker(progress, 1 + size_t(waves) * steps_per_wave, settings.cancel);
   tracker.report(0, "build", 0);
 
   TracerOptions options;
   options.dacrt = settings.dacrt;
   options.threads = settings.threads;
   const std::unique_ptr<Tracer> tracer = make_tracer(settings.method, options);
+  tracer->set_cancel_flag(settings.cancel);
   tracer->set_scene(scene.mesh);
+  throw_if_cancelled(settings.cancel);  // the build may have stopped early: its scene is not to be traced
   stats.build_ms = tracer->build_ms();
 
   const SurfaceShader shader(scene, SurfaceFeatures{effects.textures, effects.normal_mapping});
   const LightSampler lights(shader, scene.mesh.bounds(), effects.direct_lighting && effects.punctual_lights,
                             effects.direct_lighting && effects.emissive_lights);
-  ParallelRunner parallel(settings.threads);
+  ParallelRunner parallel(settings.threads, settings.cancel);
   const RenderContext context{settings, effects, shader, lights, environment, camera, *tracer, parallel};
   WavefrontIntegrator integrator(context, stats, tracker);
 

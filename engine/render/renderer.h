@@ -3,19 +3,13 @@
 // with the chosen method (closest hit), then all shadow rays of that bounce (any hit). Same scene, settings and
 // seed give the same image bit for bit, for every method whose hits are identical (afra, ours, naive).
 
-#include <stdexcept>
-
 #include "image/image.h"
+#include "render/cancellation.h"
 #include "render/render_settings.h"
 #include "render/render_statistics.h"
 #include "scene/render_scene.h"
 
 namespace dacrt {
-
-class RenderCancelled : public std::runtime_error {
- public:
-  RenderCancelled() : std::runtime_error("render cancelled") {}
-};
 
 struct RenderResult {
   ImageRGBA color;   ///< linear radiance, alpha = 1 where a camera ray hit geometry (else 0), averaged over spp
@@ -29,7 +23,8 @@ struct RenderResult {
 };
 
 /// Throws std::invalid_argument for bad settings (naming the field), SceneError for an unusable scene,
-/// RenderCancelled when `progress` returns false.
+/// RenderCancelled when `progress` returns false or once settings.cancel is raised (wherever the render is,
+/// within a fraction of a second: cancellation.h).
 RenderResult render(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress = {});
 
 }  // namespace dacrt

@@ -85,6 +85,18 @@ BounceStatistics& WavefrontIntegrator::bounce_statistics(int bounce) {
   return statistics_.bounces[size_t(bounce)];
 }
 
+TraceStats WavefrontIntegrator::trace_closest(const RayStream& rays, HitStream& hits) {
+  const TraceStats stats = c_.tracer.trace_closest(rays, hits);
+  throw_if_cancelled(c_.settings.cancel);
+  return stats;
+}
+
+TraceStats WavefrontIntegrator::trace_any(const RayStream& rays, OcclusionStream& occluded) {
+  const TraceStats stats = c_.tracer.trace_any(rays, occluded);
+  throw_if_cancelled(c_.settings.cancel);
+  return stats;
+}
+
 void WavefrontIntegrator::generate_camera_rays(uint64_t first, size_t count) {
   rays_.resize(count);
   states_.resize(count);  // default-initialised: untouched pages cost nothing where camera rays miss
@@ -130,7 +142,7 @@ void WavefrontIntegrator::render_wave(uint64_t first, size_t count, size_t first
 
     progress_.report(first_step + 2 * size_t(bounce), "trace", bounce);
     start = Clock::now();
-    accumulate(stats.closest, c_.tracer.trace_closest(rays_, hits_));
+    accumulate(stats.closest, trace_closest(rays_, hits_));
     stats.trace_ms += ms_since(start);
     if (fx.alpha_test) {
       // The alpha tests are shading, the continuation traces tracing.
@@ -245,7 +257,7 @@ double WavefrontIntegrator::continue_through_cutouts(int bounce, BounceStatistic
     stats.secondary_rays += cut;
     stats.continuation_rays += cut;
     const auto start = Clock::now();
-    accumulate(stats.closest, c_.tracer.trace_closest(scratch_rays_, scratch_hits_));
+    accumulate(stats.closest, trace_closest(scratch_rays_, scratch_hits_));
     traced += ms_since(start);
     c_.parallel.for_blocks(cut, [&](size_t begin, size_t end) {
       for (size_t k = begin; k < end; ++k) {
@@ -262,7 +274,7 @@ double WavefrontIntegrator::continue_through_cutouts(int bounce, BounceStatistic
 
 double WavefrontIntegrator::trace_shadows(int bounce, BounceStatistics& stats) {
   const auto start = Clock::now();
-  accumulate(stats.shadow, c_.tracer.trace_any(shadow_rays_, occluded_));
+  accumulate(stats.shadow, trace_any(shadow_rays_, occluded_));
   double traced = ms_since(start);
   if (c_.effects.alpha_test) traced += resolve_cutout_shadows(bounce, stats);
   return traced;
@@ -284,7 +296,7 @@ double WavefrontIntegrator::resolve_cutout_shadows(int bounce, BounceStatistics&
     for (size_t k = 0; k < m; ++k) copy_ray(shadow_rays_, list_[k], scratch_rays_, k);
     stats.shadow_rays += m;
     const auto start = Clock::now();
-    accumulate(stats.shadow, c_.tracer.trace_closest(scratch_rays_, scratch_hits_));
+    accumulate(stats.shadow, trace_closest(scratch_rays_, scratch_hits_));
     traced += ms_since(start);
     flags_.assign(m, 0);  // 1: continue behind a cut-away blocker
     c_.parallel.for_blocks(m, [&](size_t begin, size_t end) {

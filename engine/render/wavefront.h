@@ -81,7 +81,7 @@ class WavefrontIntegrator {
 
   /// Renders paths [first, first + count) into `film` (reset here). Adds to the statistics' per-bounce
   /// entries. Reports progress steps first_step + 2 bounce ("trace") and + 1 ("shade"); throws
-  /// RenderCancelled from the progress callback.
+  /// RenderCancelled from the progress callback, or as soon as the settings' cancel flag is seen.
   void render_wave(uint64_t first, size_t count, size_t first_step, WaveFilm& film);
 
  private:
@@ -101,6 +101,10 @@ class WavefrontIntegrator {
   struct Counters;
 
   void generate_camera_rays(uint64_t first, size_t count);
+  /// The tracer's calls, followed by RenderCancelled if the cancel flag was raised meanwhile: a call that
+  /// stopped early returned garbage, which must not reach the film.
+  TraceStats trace_closest(const RayStream& rays, HitStream& hits);
+  TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded);
   /// These return the milliseconds spent inside the tracer (the rest of their time is shading).
   double continue_through_cutouts(int bounce, BounceStatistics& stats);
   void shade(int bounce, WaveFilm& film, Counters& counters);

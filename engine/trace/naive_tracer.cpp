@@ -23,31 +23,35 @@ NaiveTracer::NaiveTracer(const TracerOptions& options) : options_(options), kern
 void NaiveTracer::set_scene(const TriangleMesh& mesh) {
   const auto start = Clock::now();
   validate_mesh(mesh, "naive scene");
-  soup_ = TriangleSoup::from_mesh(mesh);
+  if (cancel_requested()) return;
+  TriangleSoup soup = TriangleSoup::from_mesh(mesh, cancel_flag());
+  if (cancel_requested()) return;  // the soup may be incomplete: the previous scene stays
+  soup_ = std::move(soup);
   tri_ids_ = soup_.hittable;
   build_ms_ = ms_since(start);
 }
 
 TraceStats NaiveTracer::trace_closest(const RayStream& rays, HitStream& hits) {
   TraceStats stats = trace(rays, false);
-  prepared_.write_hits(hits, options_.threads);
+  prepared_.write_hits(hits, options_.threads, cancel_flag());
   return stats;
 }
 
 TraceStats NaiveTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
   TraceStats stats = trace(rays, true);
-  prepared_.write_occlusion(occluded, options_.threads);
+  prepared_.write_occlusion(occluded, options_.threads, cancel_flag());
   return stats;
 }
 
 TraceStats NaiveTracer::trace(const RayStream& rays, bool any_hit) {
   const auto start = Clock::now();
   TraceStats stats;
-  prepared_.prepare(rays, options_.threads);
+  prepared_.prepare(rays, options_.threads, cancel_flag());
   const size_t n = rays.size();
   const auto leaf = any_hit ? kernels_.leaf_any : kernels_.leaf_closest;
   const size_t blocks = (n + kRayBlock - 1) / kRayBlock;
   auto run_block = [&](size_t b) {
+    if (cancel_requested()) return;  // Tracer::set_cancel_flag: the remaining blocks are skipped
     const size_t begin = b * kRayBlock, count = std::min(n, begin + kRayBlock) - begin;
     leaf(prepared_.arrays(), soup_.vertices.data(), begin, count, tri_ids_.data(), tri_ids_.size());
   };

@@ -2,6 +2,7 @@
 // The one batch interface every method implements (after pbrt-v4's WavefrontAggregate): a tracer owns a copy of
 // the scene's geometry in its own layout and traces whole ray streams, closest hit or any hit.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -36,6 +37,21 @@ class Tracer {
   virtual TraceStats trace_closest(const RayStream& rays, HitStream& hits) = 0;
   /// Whether anything blocks each ray's [tmin, tmax] (shadow rays).
   virtual TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) = 0;
+
+  /// A flag the caller owns and may raise from any thread to stop this tracer's calls early (nullptr, the
+  /// default: never). The calls poll it with relaxed loads between small pieces of work (DACRT: every node and
+  /// every 65,536 rays of the per-call ray copy; Embree: every chunk of rays, and its BVH build through Embree's
+  /// progress monitor; naive: every block of rays; set_scene's copy: every 65,536 triangles) and return within
+  /// milliseconds once it reads true. A trace that returns while the flag is raised has unspecified results
+  /// (hits or occlusion of the right size, but garbage); a set_scene that returns while it is raised keeps the
+  /// previous scene. Nothing else is left behind: with the flag lowered again the next calls work as on a fresh
+  /// tracer. The flag must outlive every call made while it is set.
+  void set_cancel_flag(const std::atomic<bool>* flag) { cancel_flag_ = flag; }
+  const std::atomic<bool>* cancel_flag() const { return cancel_flag_; }
+  bool cancel_requested() const { return cancel_flag_ != nullptr && cancel_flag_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* cancel_flag_ = nullptr;
 };
 
 /// Method names: "naive" (brute force, tests only), "afra", "ours", "embree". Throws std::invalid_argument on an

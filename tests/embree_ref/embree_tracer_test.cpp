@@ -2,11 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
+
+#include "support/raise_after.h"
+#include "support/test_scenes.h"
 
 namespace dacrt {
 namespace {
@@ -244,6 +249,26 @@ TEST(EmbreeTracer, SetSceneReplacesTheScene) {
   tracer->set_scene(make_box());
   EXPECT_EQ(closest(*tracer, rays).t[0], 4.f);
   EXPECT_GE(tracer->build_ms(), 0.0);
+}
+
+TEST(EmbreeTracer, CancelFlagStopsABuildWithinASecondAndKeepsThePreviousScene) {
+  // 2M small random triangles: a BVH build of about 1.5 s on one thread of the development machine, which the
+  // flag, raised 200 ms in, must stop through Embree's progress monitor.
+  const TriangleMesh big = testing::random_triangle_soup(8, 2000000, 0.01f);
+  auto tracer = tracer_for(make_quad());
+  std::atomic<bool> cancel{false};
+  tracer->set_cancel_flag(&cancel);
+  testing::RaiseAfter raiser(cancel, std::chrono::milliseconds(200));
+  tracer->set_scene(big);
+  const double latency_ms = raiser.ms_until(testing::RaiseAfter::Clock::now());
+  EXPECT_GE(latency_ms, 0.0) << "the build ended before the flag was raised: the test proves nothing";
+  EXPECT_LT(latency_ms, 1000.0);
+  cancel.store(false);
+  RayStream rays;
+  rays.push_back({0.5f, -0.5f, 5}, {0, 0, -1});
+  EXPECT_EQ(closest(*tracer, rays).t[0], 5.f);  // still the quad
+  tracer->set_scene(make_box());  // the cancelled build left no error behind
+  EXPECT_EQ(closest(*tracer, rays).t[0], 4.f);
 }
 
 TEST(EmbreeTracer, EmptyMeshIsMissedByEveryRay) {

@@ -1,6 +1,6 @@
 // Image I/O through OpenImageIO: float EXR round trips with AOV layers and metadata, the PNG preview's curve,
-// reading 8/16-bit and grey PNGs that the test encodes itself, errors that name the file, atomic writes, and the
-// error metrics against analytic values.
+// reading 8/16-bit and grey PNGs that the test encodes itself, errors that name the file, headers declaring sizes
+// over the limit, atomic writes, and the error metrics against analytic values.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "image/image_channels.h"
 #include "image/image_io.h"
@@ -274,6 +275,42 @@ TEST(ImageErrors, UnreadableFilesAndBytesNameTheirSource) {
   const std::vector<uint8_t> noise(100, 0x33);
   expect_image_error_naming("noise.jpg", [&] { read_image_from_memory(noise.data(), noise.size(), "noise.jpg"); });
   expect_image_error_naming("empty.png", [&] { read_image_from_memory(nullptr, 0, "empty.png"); });
+}
+
+/// The message of the ImageError that `action` throws, or "" (and a test failure) when it throws none.
+template <typename Action>
+std::string image_error_message(Action action) {
+  try {
+    action();
+  } catch (const ImageError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ImageError";
+  return "";
+}
+
+TEST(ImageErrors, DeclaredSizesOverTheLimitAreRefusedBeforeAnyPixelIsAllocated) {
+  TempDir dir;
+  const std::vector<uint8_t> small = encode_png(2, 1, PngColour::rgba, 8, std::vector<uint16_t>(8, 200));
+  // One side over 65536, or 2^28 pixels exceeded with both sides inside (what a 16384^2 render is not).
+  const std::pair<uint32_t, uint32_t> oversized[] = {{65537, 1}, {1, 100000}, {100000, 100000}, {16384, 16385}};
+  for (const auto& [width, height] : oversized) {
+    const std::string declared = std::to_string(width) + "x" + std::to_string(height);
+    const std::vector<uint8_t> png = image_testing::with_declared_size(small, width, height);
+    const std::string path = dir.file("claims-" + declared + ".png");
+    write_bytes(path, png);
+    const std::string from_file = image_error_message([&] { read_image(path); });
+    EXPECT_NE(from_file.find(path), std::string::npos) << from_file;
+    EXPECT_NE(from_file.find("declared size " + declared), std::string::npos) << from_file;
+    const std::string name = "scene.glb#image" + declared;
+    const std::string from_memory = image_error_message([&] { read_image_from_memory(png.data(), png.size(), name); });
+    EXPECT_NE(from_memory.find(name), std::string::npos) << from_memory;
+    EXPECT_NE(from_memory.find("declared size " + declared), std::string::npos) << from_memory;
+  }
+  // A side of exactly 65536 is within the limit: this file fails only on its short pixel stream.
+  const std::vector<uint8_t> wide = image_testing::with_declared_size(small, 65536, 1);
+  const std::string message = image_error_message([&] { read_image_from_memory(wide.data(), wide.size(), "wide.png"); });
+  EXPECT_EQ(message.find("declared size"), std::string::npos) << message;
 }
 
 TEST(ImageErrors, FailedWritesNameThePathAndLeaveNoTemporaryFile) {

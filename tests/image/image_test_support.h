@@ -127,4 +127,18 @@ inline std::vector<uint8_t> encode_png(int width, int height, PngColour colour, 
   return png;
 }
 
+/// `png` with its header (IHDR, always the first chunk) rewritten to declare width x height: what a damaged or
+/// hostile file looks like to a reader that trusts the header (the pixel stream stays as short as it was).
+inline std::vector<uint8_t> with_declared_size(std::vector<uint8_t> png, uint32_t width, uint32_t height) {
+  constexpr size_t kIhdrType = 12, kIhdrData = 16, kIhdrLength = 13;  // after the 8-byte signature and the length
+  std::vector<uint8_t> size;
+  detail::put_be32(size, width);
+  detail::put_be32(size, height);
+  std::copy(size.begin(), size.end(), png.begin() + kIhdrData);
+  std::vector<uint8_t> crc;
+  detail::put_be32(crc, detail::crc32(png.data() + kIhdrType, 4 + kIhdrLength) ^ 0xFFFFFFFFu);
+  std::copy(crc.begin(), crc.end(), png.begin() + kIhdrData + kIhdrLength);
+  return png;
+}
+
 }  // namespace dacrt::image_testing

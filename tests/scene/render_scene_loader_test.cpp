@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "image/image_test_support.h"
 #include "scene/procedural_random.h"
 #include "render_scene_test_support.h"
 
@@ -201,6 +202,25 @@ TEST(RenderSceneLoader, MissingOrBrokenTexturesAreWarningsAndFallBackToTheFactor
   EXPECT_TRUE(any_warning_contains(s, "image 1")) << all_warnings(s);
   EXPECT_TRUE(any_warning_contains(s, "texture 99 is out of range")) << all_warnings(s);
   EXPECT_EQ(s.warnings.size(), 3u) << all_warnings(s);
+}
+
+TEST(RenderSceneLoader, ATextureDeclaringAHugeSizeIsAWarningNotAnAllocation) {
+  // A damaged PNG whose header claims 100000 x 100000 pixels (160 GB as RGBA floats): the image reader refuses
+  // the declared size before allocating anything, and the loader makes that a warning naming the image.
+  TempDir dir;
+  GltfWriter w = triangle_with_material(json::object());
+  const int huge = add_embedded_png(w, image_testing::with_declared_size(make_png(2, 1, kTexels), 100000, 100000));
+  const int good = add_embedded_png(w, make_png(2, 1, kTexels));
+  w.doc["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", huge}}}}},
+                           {"normalTexture", {{"index", good}}}};
+  RenderScene s;
+  ASSERT_NO_THROW(s = load_render_scene(w.write_embedded(dir, "huge.gltf")));
+  EXPECT_EQ(s.materials.at(0).base_color_texture.texture, -1);
+  EXPECT_EQ(s.materials.at(0).normal_texture.texture, 0);
+  ASSERT_EQ(s.textures.size(), 1u);
+  ASSERT_EQ(s.warnings.size(), 1u) << all_warnings(s);
+  EXPECT_TRUE(any_warning_contains(s, "image 0")) << all_warnings(s);
+  EXPECT_TRUE(any_warning_contains(s, "declared size 100000x100000")) << all_warnings(s);
 }
 
 TEST(RenderSceneLoader, WarnsAboutExtensionsItIgnores) {
