@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(dacrt VERSION 0.1.0 LANGUAGES CXX)
 
 # Divide-and-conquer ray tracing (DACRT): engine, benchmark and tests.
-# Every dependency comes from Debian 12 packages through find_package; scripts/setup_debian.sh installs them.
+# Every dependency comes from Debian 12 packages through find_package; scripts/install_dependencies.sh installs
+# them.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,6 +24,12 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(OpenSSL REQUIRED)
+# The service (server/, proto/): protobuf has no CMake package file in Debian, so CMake's FindProtobuf module
+# finds it; gRPC ships gRPCConfig.cmake; cpp-httplib ships a pkg-config file.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Bit-identical results across ISAs and between DACRT and the brute-force oracle need the same IEEE operations
 # everywhere: no fused multiply-add contraction, no fast-math.
@@ -30,6 +37,8 @@ add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_subdirectory(proto)
+add_subdirectory(server)
 if(DACRT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

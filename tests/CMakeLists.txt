@@ -1,6 +1,7 @@
 # One GoogleTest binary; tests/ mirrors engine/ (tests/dacrt/... checks engine/dacrt/...).
 # Files named *_test.cpp are picked up by the glob below.
 file(GLOB_RECURSE DACRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER DACRT_TEST_SOURCES EXCLUDE REGEX "/tests/server/")
 add_executable(dacrt_tests ${DACRT_TEST_SOURCES}
   support/test_scenes.cpp
 )
@@ -18,3 +19,6 @@ target_compile_definitions(dacrt_tests PRIVATE
   DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"
   DACRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DACRT_PROJECT_VERSION="${PROJECT_VERSION}")
+
+# The service's tests are a binary of their own (tests/server/), so the engine suite builds without gRPC code.
+add_subdirectory(server)

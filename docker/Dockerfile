@@ -1,0 +1,29 @@
+# dacrt-server in a container. Build from the repository root:
+#   docker build -f docker/Dockerfile -t dacrt-server .
+#   docker run --rm -p 8080:8080 -p 50051:50051 -v dacrt-data:/data dacrt-server
+# The build stage runs the same commands as CI and the README (scripts/build.sh installs the Debian 12 packages
+# with scripts/install_dependencies.sh, then builds; scripts/run_tests.sh when RUN_TESTS=1); the runtime stage
+# holds only the two programs and the shared libraries they load (scripts/install_runtime_dependencies.sh, whose
+# list tests/server/runtime_dependencies_test.sh checks against the built binaries).
+
+FROM debian:12 AS build
+ARG RUN_TESTS=0
+WORKDIR /src
+COPY . .
+RUN rm -rf build build-* && bash scripts/build.sh \
+ && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; fi
+
+FROM debian:12-slim AS runtime
+COPY scripts/install_runtime_dependencies.sh /tmp/install_runtime_dependencies.sh
+RUN bash /tmp/install_runtime_dependencies.sh && rm -rf /var/lib/apt/lists/* /tmp/install_runtime_dependencies.sh \
+ && useradd --system --uid 10001 --user-group --home-dir /data --shell /usr/sbin/nologin dacrt \
+ && mkdir -p /data && chown dacrt:dacrt /data
+COPY --from=build /src/build/server/dacrt-server /src/build/cli/dacrt-render /usr/local/bin/
+USER dacrt
+WORKDIR /data
+VOLUME ["/data"]
+EXPOSE 8080 50051
+# The token, when wanted, comes from the environment (DACRT_SERVER_TOKEN), never from the image.
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
+  CMD curl -fsS http://127.0.0.1:8080/healthz || exit 1
+ENTRYPOINT ["dacrt-server", "--listen", "0.0.0.0:8080", "--grpc-listen", "0.0.0.0:50051", "--data-dir", "/data"]

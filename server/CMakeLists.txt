@@ -1,0 +1,62 @@
+# dacrt-server: the render service. The core (server/core) knows no transport; server/http (cpp-httplib) and
+# server/grpc translate requests into core calls. Everything but main() is a library the tests link.
+add_library(dacrt_service_core STATIC
+  core/api_error.cpp
+  core/backend.cpp
+  core/data_folder_lock.cpp
+  core/durable_file.cpp
+  core/ids.cpp
+  core/job_outputs.cpp
+  core/job_queue.cpp
+  core/job_runner.cpp
+  core/job_store.cpp
+  core/job_validation.cpp
+  core/message_text.cpp
+  core/method_catalog.cpp
+  core/metrics.cpp
+  core/proto_json.cpp
+  core/rfc3339_time.cpp
+  core/scene_description.cpp
+  core/scene_store.cpp
+  core/scene_upload_check.cpp
+  core/worker_pool.cpp
+)
+target_include_directories(dacrt_service_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::cli dacrt::render
+  PRIVATE nlohmann_json::nlohmann_json)
+add_library(dacrt::service_core ALIAS dacrt_service_core)
+
+add_library(dacrt_service_http STATIC
+  http/access_log.cpp
+  http/bearer_auth.cpp
+  http/http_errors.cpp
+  http/http_routes.cpp
+  http/http_server.cpp
+  http/job_event_stream.cpp
+  http/job_handlers.cpp
+  http/job_output_handlers.cpp
+  http/proto_json.cpp
+  http/request_parsing.cpp
+  http/scene_handlers.cpp
+  http/service_handlers.cpp
+)
+target_link_libraries(dacrt_service_http PUBLIC dacrt::service_core PkgConfig::HTTPLIB
+  PRIVATE nlohmann_json::nlohmann_json)
+add_library(dacrt::service_http ALIAS dacrt_service_http)
+
+add_library(dacrt_service_grpc STATIC
+  grpc/grpc_auth.cpp
+  grpc/grpc_render_service.cpp
+  grpc/grpc_service.cpp
+  grpc/grpc_status.cpp
+  grpc/scene_upload_assembler.cpp
+)
+target_link_libraries(dacrt_service_grpc PUBLIC dacrt::service_core dacrt::proto PRIVATE gRPC::grpc++_reflection)
+add_library(dacrt::service_grpc ALIAS dacrt_service_grpc)
+
+add_executable(dacrt-server
+  server_main.cpp
+  server_options.cpp
+)
+target_link_libraries(dacrt-server PRIVATE dacrt::service_http dacrt::service_grpc)
+target_compile_definitions(dacrt-server PRIVATE DACRT_VERSION="${PROJECT_VERSION}")

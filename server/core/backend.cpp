@@ -1,0 +1,335 @@
+// Backend: the stores, the queue, the workers and the metrics wired together. Each step's logic lives in its own
+// file (job_validation, scene_store, job_store, job_runner, ...); this file orders the steps and holds the one
+// lock that makes a submission atomic: the idempotency lookup, the queue bound, the scene check and the insert
+// happen under submit_mutex, which delete_scene takes too, so a scene cannot disappear between a job's check
+// and its record.
+//
+// Lock order: submit_mutex, then a store's mutex, then the queue's. Workers never take submit_mutex.
+
+#include "server/core/backend.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <google/protobuf/util/message_differencer.h>
+
+#include "server/core/data_folder_lock.h"
+#include "server/core/durable_file.h"
+#include "server/core/ids.h"
+#include "server/core/job_outputs.h"
+#include "server/core/job_queue.h"
+#include "server/core/job_runner.h"
+#include "server/core/job_store.h"
+#include "server/core/job_validation.h"
+#include "server/core/method_catalog.h"
+#include "server/core/metrics.h"
+#include "server/core/rfc3339_time.h"
+#include "server/core/scene_store.h"
+#include "server/core/worker_pool.h"
+
+namespace dacrt::server {
+namespace {
+
+int hardware_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
+
+ServiceConfig checked(ServiceConfig config) {
+  const auto bad = [](const std::string& what) { throw std::invalid_argument("service config: " + what); };
+  if (config.data_dir.empty()) bad("data_dir is empty");
+  if (config.workers < 1 || config.workers > 1024) bad("workers must be in 1..1024");
+  if (config.threads_per_job < 0 || config.threads_per_job > 4096) bad("threads_per_job must be in 0..4096");
+  if (config.loaded_scene_cache < 0) bad("loaded_scene_cache must not be negative");
+  const ServiceLimits& l = config.limits;
+  if (l.max_image_side < 1 || l.max_image_side > 16384) bad("max_image_side must be in 1..16384 (the renderer's)");
+  if (l.max_spp < 1 || l.max_spp > 65536) bad("max_spp must be in 1..65536 (the renderer's)");
+  if (l.max_bounces < 0 || l.max_bounces > 64) bad("max_bounces must be in 0..64 (the renderer's)");
+  if (l.max_pixel_samples < 1) bad("max_pixel_samples must be at least 1");
+  if (l.max_queued_jobs < 1) bad("max_queued_jobs must be at least 1");
+  if (l.max_scenes < 0) bad("max_scenes must not be negative");
+  if (l.max_upload_bytes < 1 || l.max_body_bytes < 1) bad("max_upload_bytes and max_body_bytes must be positive");
+  if (config.threads_per_job == 0) config.threads_per_job = std::max(1, hardware_threads() / config.workers);
+  return config;
+}
+
+/// Removes everything under `folder` (uploads/: staged uploads and deleted scenes of an interrupted process).
+std::filesystem::path emptied(const std::filesystem::path& folder) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    std::error_code ignored;
+    std::filesystem::remove_all(entry.path(), ignored);
+  }
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot read the folder '" + folder.string() + "': " + error.message());
+  }
+  return folder;
+}
+
+std::filesystem::path make_data_folder(const std::string& data_dir, const char* name) {
+  const std::filesystem::path folder = std::filesystem::path(data_dir) / name;
+  create_directory_durably(folder);
+  return folder;
+}
+
+[[noreturn]] void job_not_found(const std::string& id) {
+  throw ApiError(ErrorCode::not_found, "no job with the id '" + id + "'", "id");
+}
+
+}  // namespace
+
+struct Backend::State {
+  explicit State(ServiceConfig c)
+      : config(checked(std::move(c))),
+        lock(config.data_dir),
+        scenes_folder(make_data_folder(config.data_dir, "scenes")),
+        jobs_folder(make_data_folder(config.data_dir, "jobs")),
+        uploads_folder(emptied(make_data_folder(config.data_dir, "uploads"))),
+        bounds{config.limits, hardware_threads()},
+        scenes(scenes_folder, uploads_folder, config.loaded_scene_cache, config.limits),
+        jobs(jobs_folder),
+        runner(scenes, jobs, metrics, config.threads_per_job) {}
+
+  ServiceConfig config;
+  DataFolderLock lock;  // before anything touches the folder
+  std::filesystem::path scenes_folder, jobs_folder, uploads_folder;
+  JobBounds bounds;
+  Metrics metrics;
+  SceneStore scenes;
+  JobStore jobs;
+  JobQueue queue;
+  JobRunner runner;
+  std::mutex submit_mutex;
+  std::chrono::system_clock::time_point last_created;  ///< the newest job's created_at (under submit_mutex)
+  std::atomic<bool> stopping{false};
+  std::unique_ptr<WorkerPool> workers;  // last: started once everything above exists, stopped first
+
+  int retry_after_seconds() const {
+    // The jobs ahead of a retry, shared among the workers, at the recent run time (2 s before any job ran).
+    const double per_job = metrics.recent_job_seconds() > 0 ? metrics.recent_job_seconds() : 2.0;
+    const double ahead = double(queue.size() + size_t(workers->busy()));
+    const double seconds = std::ceil(per_job * ahead / double(config.workers));
+    return int(std::clamp(seconds, 1.0, 3600.0));
+  }
+};
+
+Backend::Backend(ServiceConfig config) : state_(std::make_unique<State>(std::move(config))) {
+  State& s = *state_;
+  for (std::string& id : s.jobs.recover()) s.queue.push(std::move(id));
+  s.workers = std::make_unique<WorkerPool>(s.config.workers, s.queue,
+                                           [&s](const std::string& id, int worker) { s.runner.run(id, worker); });
+}
+
+Backend::~Backend() {
+  State& s = *state_;
+  s.stopping = true;
+  s.jobs.stop_all();  // running renders stop within milliseconds and stay "running" on disk
+  s.workers->stop();
+}
+
+const ServiceConfig& Backend::config() const { return state_->config; }
+
+// Scenes ------------------------------------------------------------------------------------------------------
+
+UploadResult Backend::upload_scene(std::vector<UploadedFile> files) {
+  if (state_->stopping) throw ApiError(ErrorCode::unavailable, "the server is shutting down");
+  UploadResult result = state_->scenes.upload(files);
+  state_->metrics.count_scene_upload(result.created);
+  return result;
+}
+
+v1::Scene Backend::get_scene(const std::string& id) const {
+  if (!is_scene_id(id)) throw ApiError(ErrorCode::not_found, "no scene with the id '" + id + "'", "id");
+  return state_->scenes.get(id);
+}
+
+std::vector<v1::Scene> Backend::list_scenes() const { return state_->scenes.list(); }
+
+void Backend::delete_scene(const std::string& id) {
+  State& s = *state_;
+  if (!is_scene_id(id)) throw ApiError(ErrorCode::not_found, "no scene with the id '" + id + "'", "id");
+  std::lock_guard lock(s.submit_mutex);
+  const v1::Scene scene = s.scenes.get(id);
+  if (scene.builtin()) {
+    throw ApiError(ErrorCode::conflict, "the scene '" + id + "' is built into the server and cannot be deleted", "id");
+  }
+  if (const std::optional<std::string> job = s.jobs.unfinished_job_on_scene(id)) {
+    throw ApiError(ErrorCode::conflict,
+                   "the scene '" + id + "' is used by the unfinished job " + *job + "; cancel it or wait for it",
+                   "id");
+  }
+  s.scenes.remove(id);
+}
+
+// Jobs --------------------------------------------------------------------------------------------------------
+
+SubmitResult Backend::submit_job(v1::RenderJob spec, const std::string& idempotency_key) {
+  State& s = *state_;
+  if (s.stopping) throw ApiError(ErrorCode::unavailable, "the server is shutting down");
+  apply_idempotency_key(spec, idempotency_key);
+  const v1::RenderJob filled = validate_job(spec, s.bounds);
+
+  std::lock_guard lock(s.submit_mutex);
+  if (!filled.client_token().empty()) {
+    if (std::optional<v1::Job> existing = s.jobs.find_by_token(filled.client_token())) {
+      if (!google::protobuf::util::MessageDifferencer::Equals(existing->spec(), filled)) {
+        throw ApiError(ErrorCode::conflict,
+                       "clientToken: the token was already used for job " + existing->id() +
+                           ", which asked for a different render; use a new token for a new job",
+                       "clientToken");
+      }
+      s.metrics.count_idempotent_replay();
+      return {std::move(*existing), false};
+    }
+  }
+  const std::optional<v1::Scene> scene = s.scenes.find(filled.scene_id());
+  if (!scene) {
+    throw ApiError(ErrorCode::not_found, "sceneId: no scene with the id '" + filled.scene_id() + "'", "sceneId");
+  }
+  check_job_against_scene(filled, *scene);
+  if (s.queue.size() >= size_t(s.config.limits.max_queued_jobs)) {
+    const int retry = s.retry_after_seconds();
+    throw ApiError(ErrorCode::resource_exhausted,
+                   std::to_string(s.queue.size()) + " jobs are waiting, this server's limit; retry in about " +
+                       std::to_string(retry) + " s",
+                   "", retry);
+  }
+  v1::Job job;
+  job.set_id(new_job_id());
+  *job.mutable_spec() = filled;
+  // Strictly increasing within the process: a restart queues jobs again in the order of created_at.
+  const auto now = std::chrono::system_clock::now();
+  s.last_created = std::max(now, s.last_created + std::chrono::microseconds(1));
+  job.set_created_at(format_rfc3339(s.last_created));
+  job.mutable_progress()->set_phase("queued");
+  change_state(job, v1::JOB_STATE_QUEUED, "submitted");
+  s.jobs.insert(job);  // durable before anyone hears of the job
+  s.queue.push(job.id());
+  s.metrics.count_submitted();
+  return {std::move(job), true};
+}
+
+v1::Job Backend::get_job(const std::string& id) const {
+  if (!is_job_id(id)) job_not_found(id);
+  return state_->jobs.snapshot(id).job;
+}
+
+std::vector<v1::Job> Backend::list_jobs(v1::JobState state, int limit) const {
+  if (limit < 0) throw ApiError(ErrorCode::invalid_argument, "limit: must not be negative", "limit");
+  if (!v1::JobState_IsValid(state)) {
+    throw ApiError(ErrorCode::invalid_argument, "state: " + std::to_string(int(state)) + " is not a job state", "state");
+  }
+  return state_->jobs.list(state, size_t(limit));
+}
+
+v1::Job Backend::cancel_job(const std::string& id) {
+  State& s = *state_;
+  if (!is_job_id(id)) job_not_found(id);
+  bool was_final = false;
+  v1::JobState final_state = v1::JOB_STATE_UNSPECIFIED;
+  s.jobs.update(
+      id,
+      [&](JobEntry& e) {
+        if (is_final_state(e.job.state())) {
+          was_final = true;
+          final_state = e.job.state();
+          return false;
+        }
+        e.control->cancel_requested = true;
+        e.control->stop = true;
+        return false;  // the state changes below, or in the worker
+      },
+      JobStore::Durability::memory_only);
+  if (was_final) {
+    throw ApiError(ErrorCode::conflict, "the job " + id + " has already " +
+                                            (final_state == v1::JOB_STATE_SUCCEEDED ? "succeeded"
+                                             : final_state == v1::JOB_STATE_FAILED  ? "failed"
+                                                                                    : "been cancelled"),
+                   "id");
+  }
+  if (s.queue.remove(id)) {
+    // It was waiting: no worker will see it, so it is cancelled here.
+    s.jobs.update(
+        id,
+        [&](JobEntry& e) {
+          change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled by the client while queued");
+          e.job.mutable_progress()->set_phase("done");
+          s.metrics.count_finished("cancelled", 0.0);
+          return true;
+        },
+        JobStore::Durability::on_disk);
+    return s.jobs.snapshot(id).job;
+  }
+  // A worker has it (or is about to start it, and will see the request): wait until it lets go.
+  return s.jobs.wait_until_final(id, std::chrono::seconds(2));
+}
+
+JobSnapshot Backend::wait_for_change(const std::string& id, uint64_t seen_version,
+                                     std::chrono::milliseconds timeout) const {
+  if (!is_job_id(id)) job_not_found(id);
+  return state_->jobs.wait_for_change(id, seen_version, timeout);
+}
+
+OutputFile Backend::output_file(const std::string& job_id, v1::OutputKind kind) const {
+  if (!is_job_id(job_id)) job_not_found(job_id);
+  if (!v1::OutputKind_IsValid(kind)) {
+    throw ApiError(ErrorCode::invalid_argument, "kind: " + std::to_string(int(kind)) + " is not an output", "kind");
+  }
+  const v1::Job job = state_->jobs.snapshot(job_id).job;
+  if (job.state() != v1::JOB_STATE_SUCCEEDED) {
+    throw ApiError(ErrorCode::not_ready, "the job " + job_id + " is " + job_state_name(job.state()) +
+                                             "; its files exist once it has succeeded");
+  }
+  OutputFile file;
+  file.path = output_path(state_->jobs.job_folder(job_id), kind);
+  file.content_type = output_content_type(kind);
+  std::error_code error;
+  file.size_bytes = std::filesystem::file_size(file.path, error);
+  if (error) {
+    throw ApiError(ErrorCode::internal, "the output '" + file.path.filename().string() + "' of job " + job_id +
+                                            " cannot be read: " + error.message());
+  }
+  return file;
+}
+
+v1::Statistics Backend::statistics(const std::string& job_id) const {
+  const OutputFile file = output_file(job_id, v1::OUTPUT_KIND_STATS_JSON);
+  v1::Statistics statistics = state_->jobs.snapshot(job_id).job.statistics();
+  statistics.set_report_json(read_whole_file(file.path));
+  return statistics;
+}
+
+// Discovery, health, metrics ------------------------------------------------------------------------------------
+
+v1::ListMethodsResponse Backend::methods() const { return method_catalog(state_->bounds); }
+
+bool Backend::healthy() const {
+  const State& s = *state_;
+  return !s.stopping && s.workers->alive() == s.config.workers && ::access(s.jobs_folder.c_str(), W_OK) == 0 &&
+         ::access(s.scenes_folder.c_str(), W_OK) == 0 && ::access(s.uploads_folder.c_str(), W_OK) == 0;
+}
+
+std::string Backend::metrics_text() const {
+  const State& s = *state_;
+  MetricGauges g;
+  const std::map<v1::JobState, size_t> counts = s.jobs.count_by_state();
+  for (const v1::JobState state : {v1::JOB_STATE_QUEUED, v1::JOB_STATE_RUNNING, v1::JOB_STATE_SUCCEEDED,
+                                   v1::JOB_STATE_FAILED, v1::JOB_STATE_CANCELLED}) {
+    const auto found = counts.find(state);
+    g.jobs_by_state[job_state_name(state)] = found == counts.end() ? 0 : found->second;
+  }
+  g.scenes = s.scenes.count();
+  g.queue_length = s.queue.size();
+  g.queue_capacity = size_t(s.config.limits.max_queued_jobs);
+  g.workers = s.workers->size();
+  g.workers_busy = s.workers->busy();
+  g.healthy = healthy();
+  return s.metrics.text(g);
+}
+
+void Backend::count_request(const std::string& transport, int code) { state_->metrics.count_request(transport, code); }
+
+}  // namespace dacrt::server

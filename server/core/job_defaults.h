@@ -1,0 +1,27 @@
+#pragma once
+// What a RenderJob field is when the request leaves it out: the same defaults as dacrt-render (RenderSettings),
+// except threads, where 0 means "what the server gives each job" (ServiceConfig::threads_per_job).
+// job_validation fills them in; method_catalog lists them.
+
+#include <cstdint>
+
+namespace dacrt::server {
+
+inline constexpr int kDefaultWidth = 512;
+inline constexpr int kDefaultHeight = 512;
+inline constexpr int kDefaultSpp = 16;
+inline constexpr int kDefaultBounces = 4;
+inline constexpr const char* kDefaultMethod = "ours";
+inline constexpr uint64_t kDefaultSeed = 1;
+inline constexpr int kDefaultThreads = 0;
+inline constexpr bool kDefaultAovs = false;
+inline constexpr double kDefaultFovYDegrees = 45.0;  ///< CameraPose's default
+/// Environment radiance components are limited to this (a bright sky is ~1e4 in these units).
+inline constexpr double kMaxRadiance = 1e6;
+/// client_token / Idempotency-Key: at most this many printable ASCII characters.
+inline constexpr size_t kMaxClientTokenLength = 128;
+
+/// The methods a job may ask for; naive (brute force) exists in the engine for tests only.
+inline constexpr const char* kJobMethods[] = {"afra", "ours", "embree"};
+
+}  // namespace dacrt::server

@@ -1,0 +1,26 @@
+#pragma once
+// The files of a succeeded job, exactly what dacrt-render writes for the same job (cli/render_output.h): the EXR
+// with the dacrt/* metadata, the PNG preview at exposure 0 and the statistics report, in <data>/jobs/<id>/.
+
+#include <filesystem>
+#include <string>
+
+#include "dacrt/v1/render.pb.h"
+#include "render/renderer.h"
+#include "scene/render_scene.h"
+
+namespace dacrt::server {
+
+/// image.exr, preview.png or stats.json in the job's folder (UNSPECIFIED: the EXR).
+std::filesystem::path output_path(const std::filesystem::path& job_folder, v1::OutputKind kind);
+const char* output_content_type(v1::OutputKind kind);
+
+/// Writes the three files (each atomically) and syncs them and the folder, so that a record saying SUCCEEDED is
+/// never on disk before its files. `scene_hash` is the EXR's dacrt/sceneHash ("sha256:...").
+void write_job_outputs(const std::filesystem::path& job_folder, const RenderScene& scene, const std::string& scene_hash,
+                       const RenderSettings& settings, const RenderResult& result);
+
+/// Removes whatever outputs a failed or cancelled attempt left.
+void remove_job_outputs(const std::filesystem::path& job_folder);
+
+}  // namespace dacrt::server

@@ -1,0 +1,211 @@
+#include "server/core/job_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <new>
+
+#include "render/renderer.h"
+#include "server/core/job_outputs.h"
+#include "server/core/job_validation.h"
+#include "server/core/message_text.h"
+
+namespace dacrt::server {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+// The share of a job's progress bar each phase has: loading and writing are short next to rendering.
+constexpr double kRenderStart = 0.05;
+constexpr double kRenderEnd = 0.9;
+
+/// Publishes a run's progress. The fraction never goes back within a run: render()'s own only grows, and the
+/// load and write phases are mapped before and after it.
+class ProgressPublisher {
+ public:
+  ProgressPublisher(JobStore& jobs, const std::string& id) : jobs_(jobs), id_(id) {}
+
+  void publish(double fraction, const std::string& phase, int bounce) {
+    fraction_ = std::clamp(std::max(fraction_, fraction), 0.0, 1.0);
+    jobs_.update(
+        id_,
+        [&](JobEntry& e) {
+          if (e.job.state() != v1::JOB_STATE_RUNNING) return false;
+          v1::JobProgress& p = *e.job.mutable_progress();
+          // A version is a change: watchers are sent every version, so a repeat would be sent as news.
+          if (p.fraction() == fraction_ && p.phase() == phase && p.bounce() == bounce) return false;
+          p.set_fraction(fraction_);
+          p.set_phase(phase);
+          p.set_bounce(bounce);
+          return true;
+        },
+        JobStore::Durability::memory_only);
+  }
+
+ private:
+  JobStore& jobs_;
+  const std::string& id_;
+  double fraction_ = 0.0;
+};
+
+void fill_statistics(v1::Statistics& out, const RenderStatistics& st) {
+  out.set_rays(st.rays);
+  out.set_rays_per_second(st.rays_per_second);
+  out.set_peak_rss_bytes(st.peak_rss_bytes);
+  out.set_nonfinite_pixels(st.nonfinite_pixels);
+  out.set_max_depth(st.max_depth);
+  out.set_waves(st.waves);
+  for (const EffectDecision& decision : st.effects) {
+    v1::Effect& effect = *out.add_effects();
+    effect.set_name(decision.name);
+    effect.set_enabled(decision.enabled);
+    effect.set_reason(decision.reason);
+  }
+}
+
+std::string seconds_text(double ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", ms / 1000.0);
+  return text;
+}
+
+}  // namespace
+
+JobRunner::JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job)
+    : scenes_(scenes), jobs_(jobs), metrics_(metrics), threads_per_job_(std::max(1, threads_per_job)) {}
+
+std::optional<JobRunner::Started> JobRunner::start(const std::string& id, int worker_number,
+                                                  Clock::time_point now) {
+  std::optional<Started> started;
+  try {
+    jobs_.update(
+        id,
+        [&](JobEntry& e) {
+          if (e.job.state() != v1::JOB_STATE_QUEUED) return false;  // cancelled while it waited
+          if (e.control->cancel_requested) {
+            change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled by the client before it started");
+            e.job.mutable_progress()->set_phase("done");
+            metrics_.count_finished("cancelled", 0.0);
+            return true;
+          }
+          e.job.set_attempts(e.job.attempts() + 1);
+          change_state(e.job, v1::JOB_STATE_RUNNING,
+                       "worker " + std::to_string(worker_number) + " started it (attempt " +
+                           std::to_string(e.job.attempts()) + ")");
+          e.job.mutable_progress()->Clear();
+          e.job.mutable_progress()->set_phase("load");
+          e.job.mutable_timings()->Clear();
+          e.job.mutable_timings()->set_queued_ms(ms_between(e.queued_since, now));
+          e.job.clear_error();
+          started = Started{e.job.spec(), e.control};
+          return true;
+        },
+        JobStore::Durability::on_disk);
+  } catch (const std::exception& e) {
+    // The running record could not be written (the disk is full or gone), so the job cannot run durably.
+    const std::string message = as_valid_utf8(std::string("cannot record the job's start: ") + e.what());
+    try {
+      jobs_.update(
+          id,
+          [&](JobEntry& entry) {
+            change_state(entry.job, v1::JOB_STATE_FAILED, message);
+            entry.job.set_error(message);
+            return true;
+          },
+          JobStore::Durability::on_disk);
+    } catch (const std::exception&) {
+      // In memory the job has failed; on disk it is still queued, and the next start tries it again.
+    }
+    return std::nullopt;
+  }
+  return started;
+}
+
+void JobRunner::run(const std::string& id, int worker_number) {
+  const Clock::time_point started = Clock::now();
+  const std::optional<Started> job = start(id, worker_number, started);
+  if (!job) return;
+  const v1::RenderJob& spec = job->spec;
+  const std::shared_ptr<JobControl>& control = job->control;
+
+  const std::filesystem::path folder = jobs_.job_folder(id);
+  ProgressPublisher progress(jobs_, id);
+  // The metrics change under the store's lock with the state, so a scrape never sees a job finished that the
+  // counters have not counted yet.
+  const auto finish = [&](v1::JobState state, const std::string& reason, const std::function<void(v1::Job&)>& fill) {
+    jobs_.update(
+        id,
+        [&](JobEntry& e) {
+          if (fill) fill(e.job);
+          change_state(e.job, state, reason);
+          e.job.mutable_progress()->set_phase("done");
+          metrics_.count_finished(job_state_name(state), ms_between(started, Clock::now()) / 1000.0);
+          return true;
+        },
+        JobStore::Durability::on_disk);
+  };
+
+  v1::Timings timings;  // what was measured so far; the queued time is in the record already
+  const auto record_timings = [&](v1::Job& job) {
+    const double queued_ms = job.timings().queued_ms();
+    *job.mutable_timings() = timings;
+    job.mutable_timings()->set_queued_ms(queued_ms);
+  };
+  try {
+    const Clock::time_point load_start = Clock::now();
+    const SceneForJob scene = scenes_.load(spec.scene_id());
+    timings.set_load_ms(scene.from_cache ? 0.0 : ms_between(load_start, Clock::now()));
+    throw_if_cancelled(&control->stop);
+    progress.publish(kRenderStart, "load", 0);
+
+    RenderSettings settings = render_settings_for(spec, threads_per_job_);
+    settings.cancel = &control->stop;
+    const RenderResult result = render(*scene.scene, settings, [&](const RenderProgress& p) {
+      // render()'s own "done" is our "write"; the job is done when its files are.
+      if (p.phase != "done") progress.publish(kRenderStart + (kRenderEnd - kRenderStart) * p.fraction, p.phase, p.bounce);
+      return !control->stop.load();
+    });
+    const RenderStatistics& st = result.statistics;
+    timings.set_render_ms(st.total_ms);
+    timings.set_build_ms(st.build_ms);
+    timings.set_trace_ms(st.trace_ms);
+    timings.set_shade_ms(st.shade_ms);
+
+    progress.publish(kRenderEnd, "write", 0);
+    const Clock::time_point write_start = Clock::now();
+    write_job_outputs(folder, *scene.scene, scene.hash, settings, result);
+    timings.set_write_ms(ms_between(write_start, Clock::now()));
+    if (control->cancel_requested) throw RenderCancelled();  // the client asked while the files were written
+
+    finish(v1::JOB_STATE_SUCCEEDED, "rendered in " + seconds_text(st.total_ms) + " (" + settings.method + ")",
+           [&](v1::Job& job) {
+             metrics_.add_render(settings.method, st.rays, st.total_ms / 1000.0);
+             record_timings(job);
+             fill_statistics(*job.mutable_statistics(), st);
+             job.mutable_progress()->set_fraction(1.0);
+           });
+  } catch (const RenderCancelled&) {
+    remove_job_outputs(folder);
+    if (!control->cancel_requested) return;  // a shutdown: the record still says running, so it runs again
+    finish(v1::JOB_STATE_CANCELLED, "cancelled by the client", record_timings);
+  } catch (const std::bad_alloc&) {
+    remove_job_outputs(folder);
+    finish(v1::JOB_STATE_FAILED, "out of memory", [&](v1::Job& job) {
+      record_timings(job);
+      job.set_error("out of memory");
+    });
+  } catch (const std::exception& e) {
+    remove_job_outputs(folder);
+    const std::string message = as_valid_utf8(e.what());
+    finish(v1::JOB_STATE_FAILED, message, [&](v1::Job& job) {
+      record_timings(job);
+      job.set_error(message);
+    });
+  }
+}
+
+}  // namespace dacrt::server

@@ -1,0 +1,42 @@
+#pragma once
+// One job from start to end, on a worker thread: the state change to running, the scene load, render() with
+// its progress published and its cancel flag wired, the output files, and the final state with its timings
+// and statistics, each state change durable before the next step.
+//
+// A job stopped by a shutdown (not by its client) is left as it is: running on disk, so the next start runs it
+// again.
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "server/core/job_store.h"
+#include "server/core/metrics.h"
+#include "server/core/scene_store.h"
+
+namespace dacrt::server {
+
+class JobRunner {
+ public:
+  /// threads_per_job: render threads of a job that asks for 0 (>= 1).
+  JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job);
+
+  /// Runs the queued job `id`; every failure ends up in the job (FAILED with the message), nothing throws.
+  void run(const std::string& id, int worker_number);
+
+ private:
+  struct Started {
+    v1::RenderJob spec;
+    std::shared_ptr<JobControl> control;
+  };
+  /// Queued to running (durably), or to cancelled when the client asked first; nullopt when it is not to run.
+  std::optional<Started> start(const std::string& id, int worker_number, std::chrono::steady_clock::time_point now);
+
+  SceneStore& scenes_;
+  JobStore& jobs_;
+  Metrics& metrics_;
+  int threads_per_job_;
+};
+
+}  // namespace dacrt::server

@@ -1,0 +1,202 @@
+#include "server/core/job_store.h"
+
+#include <algorithm>
+
+#include "server/core/api_error.h"
+#include "server/core/durable_file.h"
+#include "server/core/ids.h"
+#include "server/core/proto_json.h"
+#include "server/core/rfc3339_time.h"
+
+namespace dacrt::server {
+namespace {
+
+constexpr const char* kJobRecord = "job.json";
+
+}  // namespace
+
+bool is_final_state(v1::JobState state) {
+  return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED || state == v1::JOB_STATE_CANCELLED;
+}
+
+const char* job_state_name(v1::JobState state) {
+  switch (state) {
+    case v1::JOB_STATE_QUEUED: return "queued";
+    case v1::JOB_STATE_RUNNING: return "running";
+    case v1::JOB_STATE_SUCCEEDED: return "succeeded";
+    case v1::JOB_STATE_FAILED: return "failed";
+    case v1::JOB_STATE_CANCELLED: return "cancelled";
+    default: return "unspecified";
+  }
+}
+
+void change_state(v1::Job& job, v1::JobState state, const std::string& reason) {
+  job.set_state(state);
+  v1::StateChange& change = *job.add_history();
+  change.set_state(state);
+  change.set_reason(reason);
+  change.set_at(rfc3339_now());
+}
+
+JobStore::JobStore(std::filesystem::path jobs_folder) : jobs_folder_(std::move(jobs_folder)) {}
+
+std::filesystem::path JobStore::job_folder(const std::string& id) const { return jobs_folder_ / id; }
+
+std::vector<std::string> JobStore::recover() {
+  std::vector<std::shared_ptr<JobEntry>> found;
+  std::error_code error;
+  for (const auto& item : std::filesystem::directory_iterator(jobs_folder_, error)) {
+    const std::string id = item.path().filename().string();
+    if (!item.is_directory() || !is_job_id(id)) continue;  // not written by the server
+    remove_temporary_files(item.path());
+    const std::filesystem::path record = item.path() / kJobRecord;
+    if (!std::filesystem::exists(record)) {
+      // The folder is made just before the first record is written; without one the job was never accepted.
+      std::filesystem::remove_all(item.path(), error);
+      continue;
+    }
+    auto entry = std::make_shared<JobEntry>();
+    std::string reason;
+    if (!parse_record_json(read_whole_file(record), &entry->job, &reason) || entry->job.id() != id) continue;
+    found.push_back(std::move(entry));
+  }
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot read the job folder '" + jobs_folder_.string() + "': " +
+                                            error.message());
+  }
+  // Acceptance order: created_at has milliseconds; the id breaks ties so that every start orders them alike.
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    if (a->job.created_at() != b->job.created_at()) return a->job.created_at() < b->job.created_at();
+    return a->job.id() < b->job.id();
+  });
+  std::vector<std::string> requeued;
+  const auto now = std::chrono::steady_clock::now();
+  for (std::shared_ptr<JobEntry>& entry : found) {
+    v1::Job& job = entry->job;
+    entry->sequence = next_sequence_++;
+    entry->queued_since = now;
+    if (job.state() == v1::JOB_STATE_QUEUED || job.state() == v1::JOB_STATE_RUNNING) {
+      change_state(job, v1::JOB_STATE_QUEUED, "requeued after a server restart");
+      job.mutable_progress()->Clear();
+      job.mutable_progress()->set_phase("queued");
+      write_record(*entry, job, entry->version);
+      requeued.push_back(job.id());
+    }
+    if (!job.spec().client_token().empty()) by_token_[job.spec().client_token()] = job.id();
+    jobs_[job.id()] = entry;
+  }
+  return requeued;
+}
+
+std::optional<v1::Job> JobStore::find_by_token(const std::string& token) const {
+  std::lock_guard lock(mutex_);
+  const auto found = by_token_.find(token);
+  if (found == by_token_.end()) return std::nullopt;
+  return jobs_.at(found->second)->job;
+}
+
+void JobStore::insert(const v1::Job& job) {
+  auto entry = std::make_shared<JobEntry>();
+  entry->job = job;
+  entry->queued_since = std::chrono::steady_clock::now();
+  create_directory_durably(job_folder(job.id()));
+  write_record(*entry, job, entry->version);
+  std::lock_guard lock(mutex_);
+  entry->sequence = next_sequence_++;
+  if (!job.spec().client_token().empty()) by_token_[job.spec().client_token()] = job.id();
+  jobs_[job.id()] = std::move(entry);
+  changed_.notify_all();
+}
+
+std::shared_ptr<JobEntry> JobStore::entry(const std::string& id) const {
+  const auto found = jobs_.find(id);
+  if (found == jobs_.end()) throw ApiError(ErrorCode::not_found, "no job with the id '" + id + "'", "id");
+  return found->second;
+}
+
+JobSnapshot JobStore::snapshot(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  const std::shared_ptr<JobEntry> e = entry(id);
+  return {e->job, e->version};
+}
+
+std::vector<v1::Job> JobStore::list(v1::JobState state, size_t limit) const {
+  std::vector<std::shared_ptr<JobEntry>> matching;
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) {
+    if (state == v1::JOB_STATE_UNSPECIFIED || e->job.state() == state) matching.push_back(e);
+  }
+  std::sort(matching.begin(), matching.end(), [](const auto& a, const auto& b) { return a->sequence > b->sequence; });
+  if (limit > 0 && matching.size() > limit) matching.resize(limit);
+  std::vector<v1::Job> out;
+  out.reserve(matching.size());
+  for (const auto& e : matching) out.push_back(e->job);
+  return out;
+}
+
+JobSnapshot JobStore::wait_for_change(const std::string& id, uint64_t seen_version,
+                                      std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  const std::shared_ptr<JobEntry> e = entry(id);
+  changed_.wait_for(lock, timeout, [&] { return e->version > seen_version; });
+  return {e->job, e->version};
+}
+
+v1::Job JobStore::wait_until_final(const std::string& id, std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  const std::shared_ptr<JobEntry> e = entry(id);
+  changed_.wait_for(lock, timeout, [&] { return is_final_state(e->job.state()); });
+  return e->job;
+}
+
+v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntry&)>& change,
+                         Durability durability) {
+  std::shared_ptr<JobEntry> e;
+  v1::Job after;
+  uint64_t version = 0;
+  bool changed = false;
+  {
+    std::lock_guard lock(mutex_);
+    e = entry(id);
+    changed = change(*e);
+    if (changed) {
+      ++e->version;
+      changed_.notify_all();
+    }
+    after = e->job;
+    version = e->version;
+  }
+  if (changed && durability == Durability::on_disk) write_record(*e, after, version);
+  return after;
+}
+
+void JobStore::write_record(JobEntry& entry, const v1::Job& job, uint64_t version) const {
+  std::lock_guard lock(entry.file_mutex);
+  if (version <= entry.written_version) return;  // a newer record is already on disk
+  write_file_durably(job_folder(job.id()) / kJobRecord, record_json(job));
+  entry.written_version = version;
+}
+
+void JobStore::stop_all() {
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) {
+    if (!is_final_state(e->job.state())) e->control->stop = true;
+  }
+}
+
+std::map<v1::JobState, size_t> JobStore::count_by_state() const {
+  std::map<v1::JobState, size_t> counts;
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) ++counts[e->job.state()];
+  return counts;
+}
+
+std::optional<std::string> JobStore::unfinished_job_on_scene(const std::string& scene_id) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) {
+    if (e->job.spec().scene_id() == scene_id && !is_final_state(e->job.state())) return id;
+  }
+  return std::nullopt;
+}
+
+}  // namespace dacrt::server

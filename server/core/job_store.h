@@ -1,0 +1,97 @@
+#pragma once
+// Every job the service has accepted: in memory for queries and waits, and on disk as <data>/jobs/<id>/job.json
+// (the v1::Job record, proto3 JSON), written durably at every change of state so that a restart, even after
+// kill -9, knows every accepted job and where it was. Progress changes stay in memory (they are many, and a
+// restarted job starts again anyway).
+//
+// Thread safety: one mutex guards the entries; waiters sleep on one condition variable that every change wakes.
+// Records are written outside that mutex (fsync takes milliseconds), each job's under its own file mutex, and
+// a record older than the one already written is skipped, so the file always ends at the newest state.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dacrt/v1/render.pb.h"
+#include "server/core/backend.h"
+
+namespace dacrt::server {
+
+/// How a job is told to stop, read by its worker without the store's lock.
+struct JobControl {
+  std::atomic<bool> stop{false};              ///< render() watches it (RenderSettings::cancel)
+  std::atomic<bool> cancel_requested{false};  ///< the client cancelled (stop is raised after it); else a shutdown
+};
+
+/// One job and what the store keeps about it beside the record.
+struct JobEntry {
+  v1::Job job;
+  uint64_t version = 1;   ///< raised by every change (JobSnapshot::version)
+  uint64_t sequence = 0;  ///< order of acceptance (list order)
+  std::chrono::steady_clock::time_point queued_since;  ///< submission or requeue, for Timings.queued_ms
+  std::shared_ptr<JobControl> control = std::make_shared<JobControl>();
+
+  std::mutex file_mutex;        ///< serialises writes of this job's record
+  uint64_t written_version = 0; ///< the version of the record on disk (under file_mutex)
+};
+
+bool is_final_state(v1::JobState state);
+const char* job_state_name(v1::JobState state);  ///< "queued", "running", ... (lowercase, for text and metrics)
+/// Sets the state and appends the change, with its reason and the time, to the job's history.
+void change_state(v1::Job& job, v1::JobState state, const std::string& reason);
+
+class JobStore {
+ public:
+  explicit JobStore(std::filesystem::path jobs_folder);
+
+  /// Reads every record. Jobs that were queued or running are set back to queued with the reason "requeued after
+  /// a server restart" (written durably); their ids are returned oldest first, to be queued again.
+  std::vector<std::string> recover();
+
+  /// The job a client token names, if any.
+  std::optional<v1::Job> find_by_token(const std::string& token) const;
+  /// Creates the job's folder and writes its record durably, then adds it (a job is on disk before anyone can
+  /// see it). ApiError(internal) when the write fails.
+  void insert(const v1::Job& job);
+
+  JobSnapshot snapshot(const std::string& id) const;  ///< ApiError(not_found)
+  /// Newest first; state UNSPECIFIED: all; limit 0: all.
+  std::vector<v1::Job> list(v1::JobState state, size_t limit) const;
+  JobSnapshot wait_for_change(const std::string& id, uint64_t seen_version, std::chrono::milliseconds timeout) const;
+  /// Waits until the job is in a final state or `timeout` passes; returns it then.
+  v1::Job wait_until_final(const std::string& id, std::chrono::milliseconds timeout) const;
+
+  enum class Durability { memory_only, on_disk };
+  /// Calls `change` on the entry under the lock; when it returns true the version is raised, waiters are woken
+  /// and (on_disk) the record is written before this returns. Returns the job after.
+  v1::Job update(const std::string& id, const std::function<bool(JobEntry&)>& change, Durability durability);
+
+  /// Raises every unfinished job's stop flag (a shutdown: they stay queued or running on disk).
+  void stop_all();
+
+  std::map<v1::JobState, size_t> count_by_state() const;
+  /// An unfinished (queued or running) job on `scene_id`, if any: its id.
+  std::optional<std::string> unfinished_job_on_scene(const std::string& scene_id) const;
+  std::filesystem::path job_folder(const std::string& id) const;
+
+ private:
+  std::shared_ptr<JobEntry> entry(const std::string& id) const;  // ApiError(not_found); with mutex_ held
+  void write_record(JobEntry& entry, const v1::Job& job, uint64_t version) const;
+
+  std::filesystem::path jobs_folder_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::map<std::string, std::shared_ptr<JobEntry>> jobs_;
+  std::map<std::string, std::string> by_token_;  ///< client token -> job id
+  uint64_t next_sequence_ = 0;
+};
+
+}  // namespace dacrt::server

@@ -1,0 +1,189 @@
+#include "server/core/job_validation.h"
+
+#include <cmath>
+#include <limits>
+
+#include "server/core/api_error.h"
+#include "server/core/ids.h"
+#include "server/core/job_defaults.h"
+
+namespace dacrt::server {
+namespace {
+
+[[noreturn]] void refuse(const std::string& field, const std::string& message) {
+  throw ApiError(ErrorCode::invalid_argument, field + ": " + message, field);
+}
+
+/// Shortest round-trip text of a double, for messages ("1e+300", "nan").
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+int checked_int(bool present, int value, int fallback, const char* field, long long lo, long long hi) {
+  if (!present) return fallback;
+  if (value < lo || value > hi) {
+    refuse(field, std::to_string(value) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  }
+  return value;
+}
+
+std::string method_list() {
+  std::string list;
+  for (const char* m : kJobMethods) list += (list.empty() ? "" : ", ") + std::string(m);
+  return list;
+}
+
+void check_method(const std::string& method) {
+  for (const char* m : kJobMethods) {
+    if (method == m) return;
+  }
+  if (method == "naive") refuse("method", "naive (brute force) is for tests only; use one of " + method_list());
+  // The name is echoed only when it is short printable text; anything else is described, not copied.
+  bool printable = method.size() <= 32;
+  for (const char c : method) printable = printable && c >= 0x20 && c < 0x7f;
+  refuse("method", (printable ? "unknown method '" + method + "'" : std::string("unknown method")) +
+                       " (expected one of: " + method_list() + ")");
+}
+
+void check_client_token(const std::string& token) {
+  if (token.size() > kMaxClientTokenLength) {
+    refuse("clientToken", "is " + std::to_string(token.size()) + " characters long; at most " +
+                              std::to_string(kMaxClientTokenLength) + " are allowed");
+  }
+  for (const char c : token) {
+    if (c < 0x20 || c >= 0x7f) refuse("clientToken", "must be printable ASCII characters only");
+  }
+}
+
+/// A coordinate of a pose: finite, and still finite as the 32-bit float the renderer uses.
+float pose_coordinate(double value, const std::string& field) {
+  if (!std::isfinite(value) || std::fabs(value) > double(std::numeric_limits<float>::max())) {
+    refuse(field, number_text(value) + " is not a finite 32-bit number");
+  }
+  return float(value);
+}
+
+Vec3f pose_vector(const v1::Vec3& v, const std::string& field) {
+  return {pose_coordinate(v.x(), field + ".x"), pose_coordinate(v.y(), field + ".y"),
+          pose_coordinate(v.z(), field + ".z")};
+}
+
+void check_pose(v1::CameraPose& pose) {
+  if (!pose.has_up()) pose.mutable_up()->set_y(1.0);
+  if (pose.fov_y_degrees() == 0.0) pose.set_fov_y_degrees(kDefaultFovYDegrees);
+  const Vec3f eye = pose_vector(pose.eye(), "camera.pose.eye");
+  const Vec3f target = pose_vector(pose.target(), "camera.pose.target");
+  const Vec3f up = pose_vector(pose.up(), "camera.pose.up");
+  const double fov = pose.fov_y_degrees();
+  const float fov_float = float(fov);  // 179.999999999 becomes 180 as a float, which the camera refuses
+  if (!std::isfinite(fov) || !(fov_float > 0.f && fov_float < 180.f)) {
+    refuse("camera.pose.fovYDegrees", number_text(fov) + " is outside (0, 180) degrees");
+  }
+  // In float, as PinholeCamera computes the frame, so what passes here also passes there.
+  const Vec3f forward = target - eye;
+  const float distance = length(forward);
+  if (!(distance > 0.f) || !std::isfinite(distance)) {
+    refuse("camera.pose.target", "must differ from camera.pose.eye (the camera looks from eye to target)");
+  }
+  const float up_length = length(up);
+  if (!(up_length > 0.f) || !std::isfinite(up_length)) refuse("camera.pose.up", "must not be zero");
+  const Vec3f side = cross(normalize(forward), up);
+  if (!(length(side) > 1e-6f * up_length)) refuse("camera.pose.up", "must not be parallel to the viewing direction");
+}
+
+void check_radiance(const v1::Vec3& radiance) {
+  const std::pair<const char*, double> components[] = {
+      {"environment.radiance.x", radiance.x()}, {"environment.radiance.y", radiance.y()},
+      {"environment.radiance.z", radiance.z()}};
+  for (const auto& [field, value] : components) {
+    if (!std::isfinite(value) || value < 0.0 || value > kMaxRadiance) {
+      refuse(field, number_text(value) + " is outside 0.." + number_text(kMaxRadiance));
+    }
+  }
+}
+
+}  // namespace
+
+void apply_idempotency_key(v1::RenderJob& spec, const std::string& idempotency_key) {
+  if (idempotency_key.empty()) return;
+  if (!spec.client_token().empty() && spec.client_token() != idempotency_key) {
+    refuse("clientToken", "differs from the Idempotency-Key header; give one of them, or both the same");
+  }
+  spec.set_client_token(idempotency_key);
+}
+
+v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
+  const ServiceLimits& limits = bounds.limits;
+  v1::RenderJob job = spec;
+  if (job.scene_id().empty()) refuse("sceneId", "is required (an uploaded scene's id, or \"cornell\")");
+  if (!is_scene_id(job.scene_id())) {
+    refuse("sceneId", "is not a scene id (64 lowercase hex digits, or the built-in \"cornell\")");
+  }
+  job.set_width(checked_int(spec.has_width(), spec.width(), kDefaultWidth, "width", 1, limits.max_image_side));
+  job.set_height(checked_int(spec.has_height(), spec.height(), kDefaultHeight, "height", 1, limits.max_image_side));
+  job.set_spp(checked_int(spec.has_spp(), spec.spp(), kDefaultSpp, "spp", 1, limits.max_spp));
+  const uint64_t samples = uint64_t(job.width()) * uint64_t(job.height()) * uint64_t(job.spp());
+  if (samples > limits.max_pixel_samples) {
+    refuse("spp", "width x height x spp = " + std::to_string(job.width()) + " x " + std::to_string(job.height()) +
+                      " x " + std::to_string(job.spp()) + " = " + std::to_string(samples) +
+                      " samples is over this server's limit of " + std::to_string(limits.max_pixel_samples));
+  }
+  job.set_bounces(checked_int(spec.has_bounces(), spec.bounces(), kDefaultBounces, "bounces", 0, limits.max_bounces));
+  job.set_method(spec.has_method() ? spec.method() : kDefaultMethod);
+  check_method(job.method());
+  if (!spec.has_seed()) job.set_seed(kDefaultSeed);
+  job.set_threads(checked_int(spec.has_threads(), spec.threads(), kDefaultThreads, "threads", 0, bounds.max_threads));
+  if (!spec.has_aovs()) job.set_aovs(kDefaultAovs);
+  switch (job.camera().kind_case()) {
+    case v1::Camera::kIndex:
+      if (job.camera().index() < 0) {
+        refuse("camera.index", std::to_string(job.camera().index()) + " is negative (cameras count from 0)");
+      }
+      break;
+    case v1::Camera::kPose: check_pose(*job.mutable_camera()->mutable_pose()); break;
+    case v1::Camera::KIND_NOT_SET: break;
+  }
+  check_radiance(job.environment().radiance());
+  check_client_token(job.client_token());
+  return job;
+}
+
+void check_job_against_scene(const v1::RenderJob& filled, const v1::Scene& scene) {
+  if (filled.camera().kind_case() != v1::Camera::kIndex) return;
+  const int index = filled.camera().index();
+  if (uint64_t(index) >= scene.cameras()) {
+    throw ApiError(ErrorCode::not_found,
+                   "camera.index: the scene " + scene.id() + " has " + std::to_string(scene.cameras()) +
+                       " camera(s); there is no camera " + std::to_string(index),
+                   "camera.index");
+  }
+}
+
+RenderSettings render_settings_for(const v1::RenderJob& filled, int threads_per_job) {
+  RenderSettings s;
+  s.width = filled.width();
+  s.height = filled.height();
+  s.spp = filled.spp();
+  s.bounces = filled.bounces();
+  s.method = filled.method();
+  s.seed = filled.seed();
+  s.threads = filled.threads() > 0 ? filled.threads() : std::max(1, threads_per_job);
+  switch (filled.camera().kind_case()) {
+    case v1::Camera::kIndex: s.camera = filled.camera().index(); break;
+    case v1::Camera::kPose: {
+      const v1::CameraPose& p = filled.camera().pose();
+      const auto vec = [](const v1::Vec3& v) { return Vec3f{float(v.x()), float(v.y()), float(v.z())}; };
+      s.camera_pose = CameraPose{vec(p.eye()), vec(p.target()), vec(p.up()), float(p.fov_y_degrees())};
+      break;
+    }
+    case v1::Camera::KIND_NOT_SET: break;
+  }
+  const v1::Vec3& r = filled.environment().radiance();
+  s.environment = Vec3f{float(r.x()), float(r.y()), float(r.z())};
+  s.aovs = filled.aovs();
+  return s;
+}
+
+}  // namespace dacrt::server

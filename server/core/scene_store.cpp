@@ -1,0 +1,277 @@
+#include "server/core/scene_store.h"
+
+#include <algorithm>
+#include <fstream>
+#include <new>
+
+#include "cli/scene_hash.h"
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_render_scene_loader.h"
+#include "server/core/api_error.h"
+#include "server/core/durable_file.h"
+#include "server/core/ids.h"
+#include "server/core/message_text.h"
+#include "server/core/proto_json.h"
+#include "server/core/rfc3339_time.h"
+#include "server/core/scene_description.h"
+#include "server/core/scene_upload_check.h"
+
+namespace dacrt::server {
+namespace {
+
+constexpr const char* kSceneRecord = "scene.json";
+
+/// A folder under uploads/ that is removed with its files unless it was moved away.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const std::filesystem::path& uploads) : path_(uploads / random_hex(32)) {
+    std::error_code error;
+    if (!std::filesystem::create_directories(path_, error)) {
+      throw ApiError(ErrorCode::internal, "cannot create the upload folder '" + path_.string() + "': " +
+                                              (error ? error.message() : "it exists"));
+    }
+  }
+  ~StagingFolder() {
+    if (path_.empty()) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  void released() { path_.clear(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+void write_plain_file(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  out.close();
+  if (!out) throw ApiError(ErrorCode::internal, "cannot write the uploaded file '" + path.string() + "'");
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  if (from.empty()) return;
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+/// The loader names the files it read by their path; a client knows them by their names. Its messages may quote
+/// bytes of a broken file, so they are made valid UTF-8 too.
+std::string without_folder(std::string message, const std::filesystem::path& folder) {
+  replace_all(message, folder.string() + "/", "");
+  replace_all(message, folder.string(), "the upload");
+  return as_valid_utf8(message);
+}
+
+std::string strip_hash_prefix(const std::string& hash) {
+  constexpr std::string_view prefix = "sha256:";
+  return hash.starts_with(prefix) ? hash.substr(prefix.size()) : hash;
+}
+
+uint64_t total_bytes(const std::vector<UploadedFile>& files) {
+  uint64_t total = 0;
+  for (const UploadedFile& f : files) total += f.bytes.size();
+  return total;
+}
+
+}  // namespace
+
+SceneStore::SceneStore(std::filesystem::path scenes_folder, std::filesystem::path uploads_folder, int cache_capacity,
+                       ServiceLimits limits)
+    : scenes_folder_(std::move(scenes_folder)),
+      uploads_folder_(std::move(uploads_folder)),
+      cache_capacity_(size_t(std::max(0, cache_capacity))),
+      limits_(limits) {
+  RenderScene cornell = make_cornell_box();
+  cornell_hash_ = cli::scene_hash(kBuiltinSceneId, cornell);
+  SceneIdentity identity{kBuiltinSceneId, kBuiltinSceneId, true, 0, rfc3339_now()};
+  scenes_[kBuiltinSceneId] = Stored{describe_scene(cornell, identity), {}};
+  cornell_ = std::make_shared<const RenderScene>(std::move(cornell));
+  read_stored_scenes();
+}
+
+void SceneStore::read_stored_scenes() {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(scenes_folder_, error)) {
+    const std::string id = entry.path().filename().string();
+    // Only folders named as upload ids are scenes; anything else was not written by the server.
+    if (!entry.is_directory() || !is_lower_hex(id, 64)) continue;
+    v1::Scene scene;
+    std::string reason;
+    const std::filesystem::path record = entry.path() / kSceneRecord;
+    if (!std::filesystem::exists(record) || !parse_record_json(read_whole_file(record), &scene, &reason) ||
+        scene.id() != id) {
+      continue;  // not a scene the server stored (an upload is renamed here only with its record)
+    }
+    scenes_[id] = Stored{std::move(scene), entry.path()};
+  }
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot read the scene folder '" + scenes_folder_.string() + "': " +
+                                            error.message());
+  }
+}
+
+UploadResult SceneStore::upload(const std::vector<UploadedFile>& files) {
+  const uint64_t bytes = total_bytes(files);
+  if (bytes > limits_.max_upload_bytes) {
+    throw ApiError(ErrorCode::payload_too_large, "the upload is " + std::to_string(bytes) +
+                                                     " bytes; this server takes at most " +
+                                                     std::to_string(limits_.max_upload_bytes));
+  }
+  for (const UploadedFile& file : files) {
+    if (file.name == kSceneRecord) {
+      throw ApiError(ErrorCode::invalid_argument,
+                     std::string(kSceneRecord) + ": this name is reserved for the server's record of the scene",
+                     file.name);
+    }
+  }
+  const UploadPlan plan = check_upload(files);
+  const UploadedFile& scene_file = files[plan.scene_file];
+
+  StagingFolder staging(uploads_folder_);
+  for (const UploadedFile& file : files) write_plain_file(staging.path() / file.name, file.bytes);
+  const std::filesystem::path scene_path = staging.path() / scene_file.name;
+  RenderScene scene;
+  try {
+    scene = load_render_scene(scene_path.string());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ApiError(ErrorCode::invalid_argument, without_folder(e.what(), staging.path()), scene_file.name);
+  }
+  if (!plan.json_readable) {
+    // The loader read what the URI check could not: refuse rather than trust URIs nobody checked.
+    throw ApiError(ErrorCode::invalid_argument, scene_file.name + ": the glTF JSON could not be read to check its URIs",
+                   scene_file.name);
+  }
+  for (std::string& warning : scene.warnings) warning = without_folder(warning, staging.path());
+  scene.source = scene_file.name;  // what the EXR's dacrt/scene says: the client's name, not a server path
+  const std::string id = strip_hash_prefix(cli::scene_hash(scene_path.string(), scene));
+
+  std::lock_guard lock(mutex_);
+  if (const auto found = scenes_.find(id); found != scenes_.end()) return {found->second.scene, false};
+  if (scenes_.size() - 1 >= size_t(std::max(0, limits_.max_scenes))) {
+    throw ApiError(ErrorCode::conflict, "this server already stores " + std::to_string(scenes_.size() - 1) +
+                                            " uploaded scenes, its limit; delete some first");
+  }
+  const v1::Scene description =
+      describe_scene(scene, SceneIdentity{id, scene_file.name, false, bytes, rfc3339_now()});
+  write_file_durably(staging.path() / kSceneRecord, record_json(description));
+  for (const UploadedFile& file : files) sync_file(staging.path() / file.name);
+  const std::filesystem::path folder = scenes_folder_ / id;
+  std::error_code error;
+  if (std::filesystem::exists(folder, error)) {
+    // A folder without a readable record (skipped at start): not a scene, and in the way of this one.
+    std::filesystem::rename(folder, uploads_folder_ / ("deleted-" + random_hex(16)), error);
+  }
+  std::filesystem::rename(staging.path(), folder, error);
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot store the scene in '" + folder.string() + "': " + error.message());
+  }
+  staging.released();
+  sync_directory(scenes_folder_);
+  sync_directory(uploads_folder_);
+  scenes_[id] = Stored{description, folder};
+  remember(id, std::make_shared<const RenderScene>(std::move(scene)));
+  return {description, true};
+}
+
+std::optional<v1::Scene> SceneStore::find(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  const auto found = scenes_.find(id);
+  if (found == scenes_.end()) return std::nullopt;
+  return found->second.scene;
+}
+
+v1::Scene SceneStore::get(const std::string& id) const {
+  std::optional<v1::Scene> scene = find(id);
+  if (!scene) throw ApiError(ErrorCode::not_found, "no scene with the id '" + id + "'", "id");
+  return *scene;
+}
+
+std::vector<v1::Scene> SceneStore::list() const {
+  std::vector<v1::Scene> out;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, stored] : scenes_) out.push_back(stored.scene);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const v1::Scene& a, const v1::Scene& b) {
+    if (a.builtin() != b.builtin()) return a.builtin();
+    if (a.created_at() != b.created_at()) return a.created_at() < b.created_at();
+    return a.id() < b.id();
+  });
+  return out;
+}
+
+size_t SceneStore::count() const {
+  std::lock_guard lock(mutex_);
+  return scenes_.size();
+}
+
+void SceneStore::remove(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  const auto found = scenes_.find(id);
+  if (found == scenes_.end()) throw ApiError(ErrorCode::not_found, "no scene with the id '" + id + "'", "id");
+  if (found->second.scene.builtin()) {
+    throw ApiError(ErrorCode::conflict, "the scene '" + id + "' is built into the server and cannot be deleted", "id");
+  }
+  // Moved out of scenes/ in one step first, so a crash during the removal leaves no half scene there (uploads/
+  // is emptied at start).
+  const std::filesystem::path doomed = uploads_folder_ / ("deleted-" + random_hex(16));
+  std::error_code error;
+  std::filesystem::rename(found->second.folder, doomed, error);
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot delete the scene folder '" + found->second.folder.string() +
+                                            "': " + error.message());
+  }
+  sync_directory(scenes_folder_);
+  scenes_.erase(found);
+  cache_.remove_if([&](const auto& item) { return item.first == id; });
+  std::filesystem::remove_all(doomed, error);  // already gone from the service; a failure only leaves garbage
+}
+
+std::shared_ptr<const RenderScene> SceneStore::cached(const std::string& id) {
+  if (id == kBuiltinSceneId) return cornell_;
+  for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+    if (it->first != id) continue;
+    cache_.splice(cache_.begin(), cache_, it);
+    return cache_.front().second;
+  }
+  return nullptr;
+}
+
+void SceneStore::remember(const std::string& id, std::shared_ptr<const RenderScene> scene) {
+  if (cache_capacity_ == 0) return;
+  cache_.remove_if([&](const auto& item) { return item.first == id; });
+  cache_.emplace_front(id, std::move(scene));
+  while (cache_.size() > cache_capacity_) cache_.pop_back();
+}
+
+SceneForJob SceneStore::load(const std::string& id) {
+  std::filesystem::path path;
+  std::string name;
+  {
+    std::lock_guard lock(mutex_);
+    const auto found = scenes_.find(id);
+    if (found == scenes_.end()) {
+      throw ApiError(ErrorCode::not_found, "the scene '" + id + "' no longer exists (it was deleted)", "sceneId");
+    }
+    const std::string hash = found->second.scene.builtin() ? cornell_hash_ : "sha256:" + id;
+    if (std::shared_ptr<const RenderScene> scene = cached(id)) return {scene, hash, true};
+    name = found->second.scene.name();
+    path = found->second.folder / name;
+  }
+  RenderScene scene = load_render_scene(path.string());
+  scene.source = name;
+  for (std::string& warning : scene.warnings) warning = without_folder(warning, path.parent_path());
+  auto shared = std::make_shared<const RenderScene>(std::move(scene));
+  std::lock_guard lock(mutex_);
+  if (scenes_.contains(id)) remember(id, shared);
+  return {shared, "sha256:" + id, false};
+}
+
+}  // namespace dacrt::server

@@ -1,0 +1,31 @@
+#pragma once
+// How the service core is set up: where it keeps its data, how many jobs run at once, and the limits every
+// request is checked against. dacrt-server fills it from its command line (server/server_options.h).
+
+#include <cstdint>
+#include <string>
+
+namespace dacrt::server {
+
+/// Bounds on what one request may ask for. A request over any of them is refused (400, 413 or 429), never cut.
+struct ServiceLimits {
+  uint64_t max_upload_bytes = uint64_t(256) << 20;  ///< one scene upload, all its files together (413)
+  uint64_t max_body_bytes = uint64_t(1) << 20;      ///< any JSON request body (413)
+  int max_image_side = 8192;                        ///< width and height, each
+  uint64_t max_pixel_samples = uint64_t(1) << 28;   ///< width * height * spp (4096^2 x 16)
+  int max_spp = 65536;
+  int max_bounces = 32;
+  int max_queued_jobs = 256;     ///< queued (not yet running) jobs; beyond, submissions get 429 + Retry-After
+  int max_scenes = 1000;         ///< stored uploaded scenes (409 beyond: delete some)
+  int request_timeout_seconds = 30;  ///< reading a request / writing a response (HTTP); gRPC deadlines are the client's
+};
+
+struct ServiceConfig {
+  std::string data_dir;          ///< created when missing; scenes/, jobs/ and uploads/ live under it
+  int workers = 1;               ///< jobs rendered at once (the bounded pool)
+  int threads_per_job = 0;       ///< threads of a job that asks for 0; 0 here: hardware threads / workers (>= 1)
+  int loaded_scene_cache = 4;    ///< scenes kept loaded in memory between jobs (least recently used go first)
+  ServiceLimits limits;
+};
+
+}  // namespace dacrt::server

@@ -1,0 +1,23 @@
+# The service's tests: in-process tests of the core (tests/server/core), and tests of the real dacrt-server
+# binary over HTTP (tests/server/http) and gRPC (tests/server/grpc), started on free ports.
+file(GLOB_RECURSE DACRT_SERVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(dacrt_server_tests ${DACRT_SERVER_TEST_SOURCES}
+  support/server_process.cpp
+  support/test_gltf.cpp
+)
+target_include_directories(dacrt_server_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(dacrt_server_tests PRIVATE dacrt::service_http dacrt::service_grpc
+  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+add_dependencies(dacrt_server_tests dacrt-server dacrt-render)
+target_compile_definitions(dacrt_server_tests PRIVATE
+  DACRT_SERVER_EXE="$<TARGET_FILE:dacrt-server>"
+  DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"
+  DACRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")
+gtest_discover_tests(dacrt_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "server")
+
+# The Docker runtime stage's package list covers what the binaries load (no Docker engine needed to check it).
+add_test(NAME server.runtime_dependencies
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime_dependencies_test.sh ${CMAKE_SOURCE_DIR}
+          $<TARGET_FILE:dacrt-server> $<TARGET_FILE:dacrt-render>)
+set_tests_properties(server.runtime_dependencies PROPERTIES LABELS "server")

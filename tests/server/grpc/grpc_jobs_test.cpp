@@ -1,0 +1,239 @@
+// SubmitJob, GetJob, ListJobs, WatchJob and CancelJob against the real dacrt-server: defaults filled in, jobs
+// listed newest first, a watch that follows a render to its end, and a cancel that stops a long one.
+#include <algorithm>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/grpc/grpc_test_client.h"
+
+namespace dacrt::server::testing::grpc_client {
+namespace {
+
+class GrpcJobs : public SharedServerTest<GrpcJobs> {
+ public:
+  static std::vector<std::string> server_args() { return {"--workers", "1"}; }
+};
+
+v1::Job submit(Stub& stub, const v1::RenderJob& spec, grpc::ClientContext* context = nullptr) {
+  v1::SubmitJobRequest request;
+  *request.mutable_job() = spec;
+  v1::Job job;
+  const grpc::Status status = stub.SubmitJob(context ? context : call_context().get(), request, &job);
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  return job;
+}
+
+/// WatchJob to its end: every update into *seen, the final status returned.
+grpc::Status watch_to_end(Stub& stub, const std::string& job_id, std::vector<v1::Job>* seen) {
+  auto context = call_context();
+  v1::WatchJobRequest request;
+  request.set_id(job_id);
+  auto reader = stub.WatchJob(context.get(), request);
+  for (v1::Job update; reader->Read(&update);) seen->push_back(update);
+  return reader->Finish();
+}
+
+bool is_job_id(const std::string& id) {
+  return id.size() == 32 && std::all_of(id.begin(), id.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+
+TEST_F(GrpcJobs, SubmittedJobHasItsDefaultsFilledAndGetJobReturnsIt) {
+  v1::RenderJob spec;
+  spec.set_scene_id("cornell");
+  spec.set_width(32);
+  spec.set_height(24);
+  spec.set_spp(1);
+  const v1::Job job = submit(stub(), spec);
+  EXPECT_TRUE(is_job_id(job.id())) << job.id();
+  EXPECT_EQ(job.spec().scene_id(), "cornell");
+  EXPECT_EQ(job.spec().width(), 32);
+  EXPECT_EQ(job.spec().height(), 24);
+  EXPECT_EQ(job.spec().spp(), 1);
+  // What the client left out, as ListMethods documents.
+  EXPECT_EQ(job.spec().bounces(), 4);
+  EXPECT_EQ(job.spec().method(), "ours");
+  EXPECT_EQ(job.spec().seed(), 1u);
+  EXPECT_EQ(job.spec().threads(), 0);
+  EXPECT_TRUE(job.spec().has_aovs());
+  EXPECT_FALSE(job.spec().aovs());
+  ASSERT_FALSE(job.history().empty());
+  EXPECT_EQ(job.history(0).state(), v1::JOB_STATE_QUEUED);
+  EXPECT_FALSE(job.created_at().empty());
+
+  v1::GetJobRequest request;
+  request.set_id(job.id());
+  v1::Job fetched;
+  const grpc::Status status = stub().GetJob(call_context().get(), request, &fetched);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(fetched.id(), job.id());
+  EXPECT_EQ(fetched.spec().SerializeAsString(), job.spec().SerializeAsString());
+
+  const v1::Job done = wait_for_final_state(stub(), job.id());
+  EXPECT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error();
+  EXPECT_EQ(done.progress().fraction(), 1.0);
+  EXPECT_GT(done.statistics().rays(), 0u);
+  EXPECT_GE(done.attempts(), 1u);
+}
+
+TEST_F(GrpcJobs, ListJobsIsNewestFirstAndHonoursStateAndLimit) {
+  const v1::Job first = submit(stub(), tiny_job());
+  const v1::Job second = submit(stub(), tiny_job());
+  ASSERT_NE(first.id(), second.id());
+  ASSERT_EQ(wait_for_final_state(stub(), first.id()).state(), v1::JOB_STATE_SUCCEEDED);
+  ASSERT_EQ(wait_for_final_state(stub(), second.id()).state(), v1::JOB_STATE_SUCCEEDED);
+
+  v1::ListJobsResponse all;
+  ASSERT_TRUE(stub().ListJobs(call_context().get(), {}, &all).ok());
+  std::vector<std::string> ids;
+  for (const v1::Job& job : all.jobs()) ids.push_back(job.id());
+  const auto first_at = std::find(ids.begin(), ids.end(), first.id());
+  const auto second_at = std::find(ids.begin(), ids.end(), second.id());
+  ASSERT_NE(first_at, ids.end());
+  ASSERT_NE(second_at, ids.end());
+  EXPECT_LT(second_at, first_at);  // newest first
+  EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()).size(), ids.size());  // none twice
+
+  v1::ListJobsRequest newest;
+  newest.set_limit(1);
+  v1::ListJobsResponse one;
+  ASSERT_TRUE(stub().ListJobs(call_context().get(), newest, &one).ok());
+  ASSERT_EQ(one.jobs_size(), 1);
+  EXPECT_EQ(one.jobs(0).id(), ids.front());
+
+  v1::ListJobsRequest succeeded;
+  succeeded.set_state(v1::JOB_STATE_SUCCEEDED);
+  v1::ListJobsResponse finished;
+  ASSERT_TRUE(stub().ListJobs(call_context().get(), succeeded, &finished).ok());
+  EXPECT_GE(finished.jobs_size(), 2);
+  for (const v1::Job& job : finished.jobs()) EXPECT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED) << job.id();
+}
+
+TEST_F(GrpcJobs, WatchJobFollowsProgressUpAndEndsWhenTheJobSucceeds) {
+  v1::RenderJob spec = tiny_job();
+  spec.set_width(192);
+  spec.set_height(192);
+  spec.set_spp(16);
+  const v1::Job job = submit(stub(), spec);
+  std::vector<v1::Job> seen;
+  const grpc::Status status = watch_to_end(stub(), job.id(), &seen);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+
+  ASSERT_GE(seen.size(), 3u);
+  for (const v1::Job& update : seen) EXPECT_EQ(update.id(), job.id());
+  EXPECT_EQ(seen.back().state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(seen.back().progress().fraction(), 1.0);
+  EXPECT_LT(seen.front().progress().fraction(), seen.back().progress().fraction());
+  bool saw_rendering = false;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const v1::JobProgress& progress = seen[i].progress();
+    saw_rendering |= progress.phase() == "trace" || progress.phase() == "shade";
+    if (i == 0) continue;
+    // Every message is news (a state or progress change), and a single run never goes back.
+    EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
+    EXPECT_GE(progress.fraction(), seen[i - 1].progress().fraction()) << "update " << i;
+  }
+  EXPECT_TRUE(saw_rendering);
+  // Only the last update is final: the stream ended right after it.
+  for (size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(is_final(seen[i].state())) << "update " << i;
+}
+
+TEST_F(GrpcJobs, WatchOfAFinishedJobSendsItOnceAndEnds) {
+  const v1::Job job = submit(stub(), tiny_job());
+  ASSERT_EQ(wait_for_final_state(stub(), job.id()).state(), v1::JOB_STATE_SUCCEEDED);
+  std::vector<v1::Job> seen;
+  EXPECT_TRUE(watch_to_end(stub(), job.id(), &seen).ok());
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].state(), v1::JOB_STATE_SUCCEEDED);
+}
+
+TEST_F(GrpcJobs, CancelStopsARunningJobAndACancelledJobHasNoImage) {
+  const v1::Job job = submit(stub(), long_job());
+  // Wait until it renders: cancelling a running job is the case that needs the render to stop.
+  auto context = call_context();
+  v1::WatchJobRequest watch;
+  watch.set_id(job.id());
+  auto reader = stub().WatchJob(context.get(), watch);
+  v1::Job update;
+  bool rendering = false;
+  while (!rendering && reader->Read(&update))
+    rendering = update.state() == v1::JOB_STATE_RUNNING && update.progress().fraction() > 0;
+  ASSERT_TRUE(rendering) << "the watch ended in state " << v1::JobState_Name(update.state());
+
+  v1::CancelJobRequest request;
+  request.set_id(job.id());
+  v1::Job cancelled;
+  const grpc::Status status = stub().CancelJob(call_context().get(), request, &cancelled);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+  ASSERT_FALSE(cancelled.history().empty());
+  EXPECT_EQ(cancelled.history().rbegin()->state(), v1::JOB_STATE_CANCELLED);
+
+  // The watch sees the cancellation as its last update and ends.
+  v1::Job last = update;
+  while (reader->Read(&update)) last = update;
+  EXPECT_TRUE(reader->Finish().ok());
+  EXPECT_EQ(last.state(), v1::JOB_STATE_CANCELLED);
+
+  std::string bytes;
+  EXPECT_EQ(read_output(stub(), job.id(), v1::OUTPUT_KIND_EXR, &bytes).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+  v1::Job again;
+  EXPECT_EQ(stub().CancelJob(call_context().get(), request, &again).error_code(), grpc::StatusCode::ALREADY_EXISTS);
+
+  // The worker is free again: the next job runs to its end.
+  EXPECT_EQ(wait_for_final_state(stub(), submit(stub(), tiny_job()).id()).state(), v1::JOB_STATE_SUCCEEDED);
+}
+
+TEST_F(GrpcJobs, WatchOfAQueuedJobIsQuietUntilItChangesAndCancelEndsIt) {
+  const v1::Job running = submit(stub(), long_job());
+  const v1::Job queued = submit(stub(), tiny_job());  // behind the long one on the only worker
+  auto context = call_context();
+  v1::WatchJobRequest watch;
+  watch.set_id(queued.id());
+  auto reader = stub().WatchJob(context.get(), watch);
+  v1::Job update;
+  ASSERT_TRUE(reader->Read(&update));
+  EXPECT_EQ(update.state(), v1::JOB_STATE_QUEUED);
+  // Several of the server's wait intervals pass without a change: nothing may be sent for them.
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+
+  v1::CancelJobRequest request;
+  request.set_id(queued.id());
+  v1::Job cancelled;
+  ASSERT_TRUE(stub().CancelJob(call_context().get(), request, &cancelled).ok());
+  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(cancelled.attempts(), 0u);
+  std::vector<v1::Job> seen = {update};
+  while (reader->Read(&update)) seen.push_back(update);
+  EXPECT_TRUE(reader->Finish().ok());
+  EXPECT_EQ(seen.back().state(), v1::JOB_STATE_CANCELLED);
+  for (size_t i = 1; i < seen.size(); ++i)
+    EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
+  request.set_id(running.id());
+  ASSERT_TRUE(stub().CancelJob(call_context().get(), request, &cancelled).ok());
+  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+}
+
+TEST_F(GrpcJobs, SameClientTokenOrIdempotencyKeyReturnsTheSameJob) {
+  v1::RenderJob spec = tiny_job();
+  spec.set_client_token("grpc-test-token-1");
+  const v1::Job first = submit(stub(), spec);
+  const v1::Job second = submit(stub(), spec);
+  EXPECT_EQ(first.id(), second.id());
+
+  auto keyed = [&] {
+    auto context = call_context();
+    context->AddMetadata("idempotency-key", "grpc-test-key-1");
+    return submit(stub(), tiny_job(), context.get());
+  };
+  const v1::Job third = keyed();
+  EXPECT_NE(third.id(), first.id());
+  EXPECT_EQ(keyed().id(), third.id());
+}
+
+}  // namespace
+}  // namespace dacrt::server::testing::grpc_client
