@@ -17,6 +17,23 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// The 12-byte GLB header (glTF 2.0 specification, "GLB File Format Specification": magic, version, length),
+/// which tinygltf reads but does not check: version 1 (the old KHR_binary_glTF layout) or a length beyond the
+/// file would otherwise be parsed as if they were glTF 2.0.
+void check_glb_header(const std::vector<unsigned char>& bytes, const std::string& path) {
+  if (bytes.size() < 12) throw SceneError(path + ": truncated GLB header (" + std::to_string(bytes.size()) + " bytes)");
+  uint32_t version = 0, length = 0;
+  std::memcpy(&version, bytes.data() + 4, 4);  // little-endian, as on every machine we build for
+  std::memcpy(&length, bytes.data() + 8, 4);
+  if (version != 2) {
+    throw SceneError(path + ": GLB version " + std::to_string(version) + " (only glTF 2.0, version 2, is supported)");
+  }
+  if (length > bytes.size()) {
+    throw SceneError(path + ": the GLB header declares " + std::to_string(length) + " bytes but the file has " +
+                     std::to_string(bytes.size()) + " (truncated)");
+  }
+}
+
 std::vector<unsigned char> read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw SceneError("cannot open " + path + ": it is a directory");
@@ -73,6 +90,7 @@ tinygltf::Model read_gltf_model(const std::string& path, ImageBytes images) {
   // The content decides, not the extension: a GLB starts with the magic "glTF" (glTF 2.0 specification,
   // "GLB File Format Specification"), anything else is parsed as JSON.
   const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  if (glb) check_glb_header(bytes, path);
   try {
     if (glb) {
       ok = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),

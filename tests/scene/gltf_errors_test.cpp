@@ -75,7 +75,14 @@ TEST(GltfErrors, MalformedJsonAndGlb) {
   std::ifstream in(glb, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   write_text(dir.file("cut.glb"), bytes.substr(0, bytes.size() - 10));
-  expect_scene_error(dir.file("cut.glb"), {"invalid glTF"});
+  expect_scene_error(dir.file("cut.glb"), {"declares", "truncated"});
+  // tinygltf reads but does not check the header's version: a version-1 header is refused by name.
+  std::string version1 = bytes;
+  version1[4] = 1;
+  write_text(dir.file("version1.glb"), version1);
+  expect_scene_error(dir.file("version1.glb"), {"GLB version 1"});
+  write_text(dir.file("header.glb"), bytes.substr(0, 8));
+  expect_scene_error(dir.file("header.glb"), {"truncated GLB header"});
 }
 
 TEST(GltfErrors, MissingBufferFile) {

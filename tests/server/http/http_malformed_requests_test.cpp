@@ -232,14 +232,15 @@ void add_broken_scenes(std::vector<BadRequest>& cases) {
   }
   // Flipped bytes in the header, the chunk headers and the JSON chunk (any flipped ASCII byte is invalid UTF-8
   // or breaks the JSON). The binary chunk is left alone: a flipped vertex coordinate is still a scene.
-  // (Not the version field, bytes 4..7: the loader reads a GLB whatever version it claims.)
-  std::vector<size_t> positions = {0, 1, 2, 3, 8, 11, 12, 13, 15, 16, 17, 18, 19, 20, 21, 25, 30, 40, 60,
+  std::vector<size_t> positions = {0, 1, 2, 3, 4, 7, 8, 11, 12, 13, 15, 16, 17, 18, 19, 20, 21, 25, 30, 40, 60,
                                     100, 20 + json_length / 2, 20 + json_length - 1, bin_header + 4, bin_header + 7};
   for (const size_t at : positions) {
     std::string corrupted = glb;
     corrupted[at] = char(corrupted[at] ^ 0xff);
     cases.push_back(upload("glb with byte " + std::to_string(at) + " flipped", corrupted));
   }
+  cases.push_back(upload("glb version 1", with_u32(glb, 4, 1)));
+  cases.push_back(upload("glb version 3", with_u32(glb, 4, 3)));
   cases.push_back(upload("glb length too long", with_u32(glb, 8, uint32_t(glb.size() + 100))));
   cases.push_back(upload("glb length too short", with_u32(glb, 8, 24)));
   cases.push_back(upload("glb JSON chunk longer than the file", with_u32(glb, 12, 0x7ffffff0)));
