@@ -12,6 +12,7 @@
 
 #include "server/core/backend.h"
 #include "tests/server/support/server_process.h"
+#include "tests/server/support/test_jobs.h"
 
 namespace dacrt::server::testing {
 
@@ -24,17 +25,6 @@ inline ServiceConfig test_config(const std::string& data_dir, int workers = 1) {
   return config;
 }
 
-/// The Cornell box at 32 x 32, 1 spp, 1 bounce: a few milliseconds.
-inline v1::RenderJob tiny_job(const std::string& scene_id = "cornell") {
-  v1::RenderJob job;
-  job.set_scene_id(scene_id);
-  job.set_width(32);
-  job.set_height(32);
-  job.set_spp(1);
-  job.set_bounces(1);
-  return job;
-}
-
 /// A job that renders for long enough (about 1.3 s on one thread, 300 MiB) to be caught running; its render
 /// stops within milliseconds when cancelled.
 inline v1::RenderJob long_job() {
@@ -44,10 +34,6 @@ inline v1::RenderJob long_job() {
   job.set_spp(64);
   job.set_bounces(8);
   return job;
-}
-
-inline bool is_final(v1::JobState state) {
-  return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED || state == v1::JOB_STATE_CANCELLED;
 }
 
 /// Waits (up to `timeout`) for the job to reach a final state, and returns it then.

@@ -17,9 +17,10 @@
 
 #include "dacrt/v1/render.grpc.pb.h"
 #include "tests/server/support/server_process.h"
+#include "tests/server/support/test_jobs.h"
 
-// A namespace of their own: the core and HTTP test headers have helpers of the same names (tiny_job, is_final)
-// in dacrt::server::testing, and inline functions of one name must be one function in the whole test binary.
+// A namespace of their own (inside dacrt::server::testing, so tiny_job and is_final of support/test_jobs.h are
+// found unqualified): the core fixture has a long_job of its own.
 namespace dacrt::server::testing::grpc_client {
 
 using Stub = v1::RenderService::Stub;
@@ -67,17 +68,6 @@ inline grpc::Status upload_scene(Stub& stub, grpc::ClientContext& context, const
   return writer->Finish();
 }
 
-/// A render that takes a moment on any machine: the built-in Cornell box at 32x32, 1 spp.
-inline v1::RenderJob tiny_job(const std::string& scene_id = "cornell") {
-  v1::RenderJob job;
-  job.set_scene_id(scene_id);
-  job.set_width(32);
-  job.set_height(32);
-  job.set_spp(1);
-  job.set_bounces(2);
-  return job;
-}
-
 /// A job that renders for seconds on any machine (512x512, 64 spp): long enough to watch it run and to cancel
 /// it while it does.
 inline v1::RenderJob long_job() {
@@ -86,10 +76,6 @@ inline v1::RenderJob long_job() {
   job.set_height(512);
   job.set_spp(64);
   return job;
-}
-
-inline bool is_final(v1::JobState state) {
-  return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED || state == v1::JOB_STATE_CANCELLED;
 }
 
 /// GetJob until the job reaches a final state or `timeout` passes (then the last state seen).
