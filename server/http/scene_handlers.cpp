@@ -2,6 +2,7 @@
 // GET|DELETE /v1/scenes/{id}.
 #include <optional>
 
+#include "server/core/scene_upload_check.h"
 #include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
 #include "server/http/proto_json.h"
@@ -18,21 +19,15 @@ bool ends_with_ignoring_case(const std::string& text, const std::string& suffix)
   return true;
 }
 
-/// Upload file names become file names in the scene's folder (the core checks again): plain names only, so that
-/// "../x", "a/b" or "C:\x" never reach a path.
+/// Upload file names become file names in the scene's folder: refused here already by the core's own rule
+/// (plain names only), so that "../x", "a/b" or "C:\\x" name the part that carried them.
 void check_upload_file_name(const std::string& name, const std::string& field) {
-  if (name.empty()) throw ApiError(ErrorCode::invalid_argument, field + ": empty file name", field);
-  if (name.size() > 255) throw ApiError(ErrorCode::invalid_argument, field + ": file name over 255 bytes", field);
-  for (const char c : name) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (c == '/' || c == '\\' || u < 0x20 || u == 0x7f) {
-      throw ApiError(ErrorCode::invalid_argument,
-                     field + ": " + quote_request_text(name) + " is not a plain file name (no folders, no control characters)",
-                     field);
-    }
-  }
-  if (name.starts_with(".")) {
-    throw ApiError(ErrorCode::invalid_argument, field + ": " + quote_request_text(name) + " starts with a dot", field);
+  if (!is_plain_file_name(name)) {
+    throw ApiError(ErrorCode::invalid_argument,
+                   field + ": " + quote_request_text(name) +
+                       " is not a plain file name (1-255 bytes of UTF-8, no folders, no leading dot, no control "
+                       "characters)",
+                   field);
   }
 }
 

@@ -21,3 +21,9 @@ add_test(NAME server.runtime_dependencies
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime_dependencies_test.sh ${CMAKE_SOURCE_DIR}
           $<TARGET_FILE:dacrt-server> $<TARGET_FILE:dacrt-render>)
 set_tests_properties(server.runtime_dependencies PROPERTIES LABELS "server")
+
+# The README's service walk-through, run as written against a real server (skips without ../shared/scenes).
+add_test(NAME server.readme_walkthrough
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_walkthrough_test.sh $<TARGET_FILE:dacrt-server>
+          ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/../shared)
+set_tests_properties(server.readme_walkthrough PROPERTIES LABELS "server" SKIP_RETURN_CODE 77)
