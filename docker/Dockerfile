@@ -14,8 +14,9 @@ RUN rm -rf build build-* && bash scripts/build.sh \
  && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; fi
 
 FROM debian:12-slim AS runtime
-COPY scripts/install_runtime_dependencies.sh /tmp/install_runtime_dependencies.sh
-RUN bash /tmp/install_runtime_dependencies.sh && rm -rf /var/lib/apt/lists/* /tmp/install_runtime_dependencies.sh \
+COPY scripts/install_runtime_dependencies.sh /tmp/scripts/
+COPY scripts/lib/ /tmp/scripts/lib/
+RUN bash /tmp/scripts/install_runtime_dependencies.sh && rm -rf /var/lib/apt/lists/* /tmp/scripts \
  && useradd --system --uid 10001 --user-group --home-dir /data --shell /usr/sbin/nologin dacrt \
  && mkdir -p /data && chown dacrt:dacrt /data
 COPY --from=build /src/build/server/dacrt-server /src/build/cli/dacrt-render /usr/local/bin/

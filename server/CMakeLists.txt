@@ -2,6 +2,7 @@
 # server/grpc translate requests into core calls. Everything but main() is a library the tests link.
 add_library(dacrt_service_core STATIC
   core/api_error.cpp
+  core/bearer_token.cpp
   core/backend.cpp
   core/data_folder_lock.cpp
   core/durable_file.cpp
@@ -28,7 +29,6 @@ add_library(dacrt::service_core ALIAS dacrt_service_core)
 
 add_library(dacrt_service_http STATIC
   http/access_log.cpp
-  http/bearer_auth.cpp
   http/http_errors.cpp
   http/http_routes.cpp
   http/http_server.cpp

@@ -1,7 +1,7 @@
 #pragma once
-// ApiError -> grpc::Status, the gRPC half of the service's one error translation (SERVICE.md): the code mapped
-// once here, the field in the message ("<field>: <message>") and in the trailing metadata "dacrt-error-field",
-// so clients can tell which request field was wrong without parsing text.
+// ApiError -> grpc::Status, the gRPC half of the service's one error translation (the README's error table): the
+// code mapped once here, the field in the message ("<field>: <message>") and in the trailing metadata
+// "dacrt-error-field", so clients can tell which request field was wrong without parsing text.
 
 #include <string>
 

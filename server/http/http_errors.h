@@ -1,5 +1,5 @@
 #pragma once
-// ApiError -> HTTP: the status of each ErrorCode (SERVICE.md's table) and the one error body every 4xx and 5xx
+// ApiError -> HTTP: the status of each ErrorCode (the README's table) and the one error body every 4xx and 5xx
 // carries: {"error":{"code":"invalid_argument","message":"width: 0 is outside 1..8192","field":"width"}}.
 
 #include <string>

@@ -13,7 +13,7 @@
 #include <httplib.h>
 
 #include "server/http/access_log.h"
-#include "server/http/bearer_auth.h"
+#include "server/core/bearer_token.h"
 #include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
 #include "server/http/http_routes.h"

@@ -1,4 +1,4 @@
-// ApiError -> grpc::Status: every code of the core maps as SERVICE.md says, and the field reaches the message
+// ApiError -> grpc::Status: every code of the core maps as the README says, and the field reaches the message
 // once.
 #include "server/grpc/grpc_status.h"
 

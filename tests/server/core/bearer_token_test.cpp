@@ -1,13 +1,13 @@
-// The bearer token comparison of gRPC calls (the metadata path itself is tested against the server in
-// grpc_errors_test.cpp).
-#include "server/grpc/grpc_auth.h"
+// The bearer token comparison both transports use (the header and metadata paths themselves are tested against
+// the server in http_auth_test.cpp and grpc_errors_test.cpp).
+#include "server/core/bearer_token.h"
 
 #include <gtest/gtest.h>
 
 namespace dacrt::server {
 namespace {
 
-TEST(GrpcAuth, ConstantTimeEqualComparesWholeStrings) {
+TEST(BearerToken, ConstantTimeEqualComparesWholeStrings) {
   EXPECT_TRUE(constant_time_equal("", ""));
   EXPECT_TRUE(constant_time_equal("s3cret", "s3cret"));
   EXPECT_FALSE(constant_time_equal("s3cret", "s3creT"));
@@ -18,7 +18,7 @@ TEST(GrpcAuth, ConstantTimeEqualComparesWholeStrings) {
   EXPECT_TRUE(constant_time_equal(std::string_view("a\0b", 3), std::string_view("a\0b", 3)));
 }
 
-TEST(GrpcAuth, BearerSchemeInAnyCaseThenTheExactToken) {
+TEST(BearerToken, BearerSchemeInAnyCaseThenTheExactToken) {
   EXPECT_TRUE(bearer_token_matches("Bearer t0ken", "t0ken"));
   EXPECT_TRUE(bearer_token_matches("bearer t0ken", "t0ken"));
   EXPECT_TRUE(bearer_token_matches("BEARER t0ken", "t0ken"));
@@ -28,6 +28,9 @@ TEST(GrpcAuth, BearerSchemeInAnyCaseThenTheExactToken) {
   EXPECT_FALSE(bearer_token_matches("t0ken", "t0ken"));
   EXPECT_FALSE(bearer_token_matches("Bearer", "t0ken"));
   EXPECT_FALSE(bearer_token_matches("Bearer ", "t0ken"));
+  EXPECT_FALSE(bearer_token_matches("", "t0ken"));
+  EXPECT_FALSE(bearer_token_matches("Bearert0ken", "t0ken"));
+  EXPECT_FALSE(bearer_token_matches("Bearer T0KEN", "t0ken"));
 }
 
 }  // namespace
