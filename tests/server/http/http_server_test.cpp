@@ -8,6 +8,7 @@
 
 #include "server/core/backend.h"
 #include "server/http/http_server.h"
+#include "tests/server/core/backend_fixture.h"
 #include "tests/server/http/http_test_client.h"
 #include "tests/server/support/server_process.h"
 
@@ -25,11 +26,7 @@ v1::RenderJob cornell_job(int size, int spp) {
 
 TEST(HttpServerInProcess, IdleEventStreamGetsKeepAlivesAndStopEndsIt) {
   testing::TemporaryFolder folder;
-  ServiceConfig config;
-  config.data_dir = folder.path() + "/data";
-  config.workers = 1;
-  config.threads_per_job = 1;
-  Backend backend(config);
+  Backend backend(testing::test_config(folder.path() + "/data"));
   HttpServerOptions options;
   options.event_keepalive_interval = std::chrono::milliseconds(100);
   options.access_log = false;
@@ -73,11 +70,7 @@ TEST(HttpServerInProcess, IdleEventStreamGetsKeepAlivesAndStopEndsIt) {
 
 TEST(HttpServerInProcess, EventStreamsBeyondTheLimitAre429) {
   testing::TemporaryFolder folder;
-  ServiceConfig config;
-  config.data_dir = folder.path() + "/data";
-  config.workers = 1;
-  config.threads_per_job = 1;
-  Backend backend(config);
+  Backend backend(testing::test_config(folder.path() + "/data"));
   HttpServerOptions options;
   options.threads = 18;  // 16 stay for ordinary requests: two streams may be open
   options.access_log = false;
