@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "embree_ref/embree_device.h"
+#include "simd/cpu_isa.h"
 
 namespace dacrt {
 
@@ -39,7 +40,13 @@ std::string device_config(const TracerOptions& options, const EmbreeOptions& emb
   }
   // No "threads=N": Embree turns it into a process-wide tbb::global_control that would also cap DACRT's
   // arenas. The build runs inside a task_arena of `threads` instead (set_scene), which bounds it just as well.
-  return embree.device_config;
+  std::string config = embree.device_config;
+  // DACRT_MAX_ISA caps Embree's kernels as it caps ours. Embree parses the string in order and max_isa only
+  // masks features away, so it narrows an isa= given before it and can never enable what the CPU lacks.
+  if (const std::optional<CpuIsa> cap = max_isa_from_environment()) {
+    config += (config.empty() ? "" : ",") + std::string("max_isa=") + cpu_isa_name(*cap);
+  }
+  return config;
 }
 
 // Our segment [tmin, tmax] maps onto Embree's [tnear, tfar]; mask all ones because the geometry keeps Embree's

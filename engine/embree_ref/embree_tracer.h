@@ -25,8 +25,9 @@ struct EmbreeOptions {
   /// closest hit is flat from 256 to 4096 rays (within 3%), 64 costs 6% and 16 costs 15%; any hit still gains
   /// 3% from 256 to 512. 512 keeps 8 tasks in a 64x64 tile.
   int chunk_rays = 512;
-  /// The device configuration string (e.g. "isa=avx2" to pin Embree's kernels in a
-  /// benchmark). Empty by default.
+  /// The device configuration string (e.g. "isa=avx2" to pin Embree's kernels in a benchmark or a test; never
+  /// name an ISA the CPU lacks: Embree would run its kernels anyway and fault). Empty by default. When
+  /// DACRT_MAX_ISA is set (simd/cpu_isa.h), ",max_isa=<it>" is appended.
   std::string device_config;
 };
 

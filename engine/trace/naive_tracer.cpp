@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <chrono>
 #include <numeric>
 #include <stdexcept>
@@ -50,16 +51,20 @@ TraceStats NaiveTracer::trace(const RayStream& rays, bool any_hit) {
   const size_t n = rays.size();
   const auto leaf = any_hit ? kernels_.leaf_any : kernels_.leaf_closest;
   const size_t blocks = (n + kRayBlock - 1) / kRayBlock;
+  // The counters say what was done, so a cancelled call reports only the blocks it ran.
+  std::atomic<uint64_t> rays_tested{0}, blocks_run{0};
   auto run_block = [&](size_t b) {
     if (cancel_requested()) return;  // Tracer::set_cancel_flag: the remaining blocks are skipped
     const size_t begin = b * kRayBlock, count = std::min(n, begin + kRayBlock) - begin;
     leaf(prepared_.arrays(), soup_.vertices.data(), begin, count, tri_ids_.data(), tri_ids_.size());
+    rays_tested.fetch_add(count, std::memory_order_relaxed);
+    blocks_run.fetch_add(1, std::memory_order_relaxed);
   };
   tbb::task_arena arena(options_.threads);
   arena.execute([&] { tbb::parallel_for(size_t(0), blocks, run_block); });
   stats.rays = n;
-  stats.ray_triangle_tests = uint64_t(n) * tri_ids_.size();
-  stats.leaves = blocks;
+  stats.ray_triangle_tests = rays_tested.load() * tri_ids_.size();
+  stats.leaves = blocks_run.load();
   stats.trace_ms = stats.traverse_ms = ms_since(start);
   return stats;
 }

@@ -7,8 +7,10 @@
 
 #include <cmath>
 
+#include "embree_ref/embree_tracer.h"
 #include "scene/procedural_scenes.h"
 #include "scene/scene_source.h"
+#include "support/embree_isa.h"
 #include "support/test_scenes.h"
 
 namespace dacrt::testing {
@@ -31,8 +33,17 @@ Agreement agree(const HitStream& a, const HitStream& b) {
   return r;
 }
 
-void expect_agreement(const TriangleMesh& mesh, const RayStream& rays, const std::string& label) {
-  const HitStream reference = trace_with("embree", mesh, rays, {});
+/// Once per Embree ISA (support/embree_isa.h): the agreement must hold for whichever kernels a user's CPU runs.
+class DacrtVsEmbree : public EmbreeIsaTest {
+ protected:
+  void expect_agreement(const TriangleMesh& mesh, const RayStream& rays, const std::string& label) const;
+};
+
+void DacrtVsEmbree::expect_agreement(const TriangleMesh& mesh, const RayStream& rays, const std::string& label) const {
+  EmbreeTracer embree(TracerOptions{}, embree_options());
+  embree.set_scene(mesh);
+  HitStream reference;
+  embree.trace_closest(rays, reference);
   for (const std::string method : {"afra", "ours"}) {
     const Agreement a = agree(reference, trace_with(method, mesh, rays, {}));
     EXPECT_GT(a.hits, a.rays / 10) << label;
@@ -41,20 +52,22 @@ void expect_agreement(const TriangleMesh& mesh, const RayStream& rays, const std
   }
 }
 
-TEST(DacrtVsEmbree, ProceduralHallCameraAndRandomRays) {
+TEST_P(DacrtVsEmbree, ProceduralHallCameraAndRandomRays) {
   const LoadedScene hall = make_procedural_scene("hall");
   const RayStream camera = camera_rays(hall.camera.eye, hall.camera.target, 320, 240, hall.camera.vertical_fov_degrees);
   expect_agreement(hall.mesh, camera, "hall camera");
   expect_agreement(hall.mesh, random_rays(2, 100000, hall.mesh.bounds()), "hall random");
 }
 
-TEST(DacrtVsEmbree, ScannedBunny) {
+TEST_P(DacrtVsEmbree, ScannedBunny) {
   const std::string dir = shared_scenes_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/scenes is absent: the scanned bunny test is skipped";
   const LoadedScene bunny = load_scene(dir + "/bunny.glb");
   const RayStream camera = camera_rays(bunny.camera.eye, bunny.camera.target, 320, 240, bunny.camera.vertical_fov_degrees);
   expect_agreement(bunny.mesh, camera, "bunny camera");
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryIsa, DacrtVsEmbree, ::testing::ValuesIn(kAllCpuIsas), embree_isa_name);
 
 }  // namespace
 }  // namespace dacrt::testing

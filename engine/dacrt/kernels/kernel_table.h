@@ -64,8 +64,9 @@ struct KernelTable {
                             bool double_miss_counts_right, CandidateCounts* out);
 };
 
-/// The kernels for `isa`; `automatic` takes the widest the CPU supports. Throws std::invalid_argument if the
-/// CPU (or the build) lacks the requested ISA.
+/// The kernels for `isa`; `automatic` takes the widest the CPU supports and DACRT_MAX_ISA allows
+/// (simd/cpu_isa.h). Throws std::invalid_argument if the CPU or the build lacks the requested ISA, if
+/// DACRT_MAX_ISA forbids it, or if DACRT_MAX_ISA holds no ISA name.
 const KernelTable& kernels_for(KernelIsa isa);
 
 // Per-ISA tables, defined in kernels_<isa>.cpp.
