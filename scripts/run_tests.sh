@@ -1,6 +1,19 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs every test through ctest.
+# The README's test command: installs what is missing, builds, and runs every test through ctest; then runs the
+# tracer-level engine suites again with the kernels an AVX2 machine and an SSE-only machine use, forced on this
+# CPU through DACRT_MAX_ISA (engine/simd/cpu_isa.h), so that every machine checks the paths other users take.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
+
+# Exact equality with brute force, robustness, watertightness, thread and ISA determinism, Embree agreement and
+# the renderer's determinism: the suites whose answers pass through the kernels' and Embree's ISA.
+forced='DacrtVsNaive|DacrtVsEmbree|Robust|Watertight|Scales|Threads|Occlusion|Mechanism|RendererDeterminism'
+caps=(sse2)
+grep -q avx512f /proc/cpuinfo && caps=(avx2 sse2)  # on an AVX2 machine, avx2 is what the run above used
+for cap in "${caps[@]}"; do
+  echo "== the same suites with DACRT_MAX_ISA=$cap (kernels and Embree limited to $cap) =="
+  DACRT_MAX_ISA=$cap ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600 -L engine \
+    -R "$forced"
+done
