@@ -48,8 +48,12 @@ void PreparedRays::prepare(const RayStream& rays, int threads, const std::atomic
     throw RayError("a ray stream holds at most 2^32 - 2 rays, this one " + std::to_string(n));
   }
   size_ = n;
-  // Ten arrays of n + kPadding 4-byte values, each starting on a cache line.
-  const size_t stride = (n + kPadding + 15) / 16 * 16;
+  // Ten arrays of n + kPadding 4-byte values, each starting on a cache line and each one cache line further
+  // into its 4 KiB page than the one before. A swap touches all ten at the same index: were the arrays a multiple
+  // of 4 KiB apart (n = 4,194,284 made them exactly 16 MiB apart), those ten lines would fall into one cache set
+  // and evict each other, and a swap cost 89-105 ns instead of 21-24 ns (issue 9's profile of Sibenik diffuse).
+  constexpr size_t kFloatsPerPage = 4096 / sizeof(float), kFloatsPerLine = 64 / sizeof(float);
+  const size_t stride = (n + kPadding + kFloatsPerPage - 1) / kFloatsPerPage * kFloatsPerPage + kFloatsPerLine;
   records_.reserve(10 * stride * sizeof(float));
   float* base = static_cast<float*>(records_.data());
   uint32_t* base_u = static_cast<uint32_t*>(records_.data());
