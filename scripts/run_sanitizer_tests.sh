@@ -15,6 +15,8 @@ cmake --build build-asan --parallel "$(nproc)"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Leaks inside third-party libraries, each with its reason (none of ours may be listed).
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan_suppressions.txt:print_suppressions=0"
 # server.runtime_dependencies checks that a Release dacrt-server needs only the runtime image's packages; a
 # sanitized binary also loads libasan and libubsan, which no runtime image has, so that one test is left out.
 ctest --test-dir build-asan --parallel "$(nproc)" --timeout 1800 --output-on-failure \
