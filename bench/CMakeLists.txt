@@ -1,6 +1,7 @@
-# dacrt-bench: a benchmark, not a test (it checks its results but is not run by CTest).
-add_executable(dacrt-bench
-  main.cpp
+# dacrt-bench: a benchmark, not a test (it checks its results but is not run by CTest). Everything but main()
+# is a library, so that tests/bench can check the rules the benchmark reports by (scene names, hit comparison,
+# the double-precision oracle) without running it.
+add_library(dacrt_bench_core STATIC
   bench_options.cpp
   bench_methods.cpp
   bench_streams.cpp
@@ -9,5 +10,15 @@ add_executable(dacrt-bench
   machine_info.cpp
   report_table.cpp
   report_json.cpp
+  scene_naming.cpp
+  hit_comparison.cpp
+  double_oracle.cpp
+  mismatch_explainer.cpp
+  mismatch_report.cpp
 )
-target_link_libraries(dacrt-bench PRIVATE dacrt::engine nlohmann_json::nlohmann_json)
+target_include_directories(dacrt_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine PRIVATE nlohmann_json::nlohmann_json)
+add_library(dacrt::bench ALIAS dacrt_bench_core)
+
+add_executable(dacrt-bench main.cpp)
+target_link_libraries(dacrt-bench PRIVATE dacrt::bench)

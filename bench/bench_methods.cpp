@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "embree_ref/embree_tracer.h"
+
 namespace dacrt::bench {
 
 const std::vector<std::string>& ablation_method_names() {
@@ -11,6 +13,7 @@ const std::vector<std::string>& ablation_method_names() {
 }
 
 bool is_known_method(std::string_view method) {
+  if (method == "embree-robust") return true;
   const auto& ablations = ablation_method_names();
   if (std::find(ablations.begin(), ablations.end(), method) != ablations.end()) return true;
   const std::vector<std::string> names = tracer_names();
@@ -22,6 +25,12 @@ bool is_dacrt_method(std::string_view method) {
 }
 
 std::unique_ptr<Tracer> make_bench_tracer(std::string_view method, const TracerOptions& options) {
+  if (method == "embree-robust") {
+    // Embree's robust mode (RTC_SCENE_FLAG_ROBUST): watertight-style triangle test and conservative traversal.
+    EmbreeOptions robust;
+    robust.robust = true;
+    return make_embree_tracer(options, robust);
+  }
   if (!method.starts_with("ours-no-")) return make_tracer(method, options);
   // Ablation: all of Nabata et al.'s mechanisms but one, set by hand (keep_mechanisms = true).
   TracerOptions ablated = options;

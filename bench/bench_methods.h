@@ -14,6 +14,7 @@ namespace dacrt::bench {
 /// "ours-no-split-cost", "ours-no-order", "ours-no-skip".
 const std::vector<std::string>& ablation_method_names();
 
+/// The tracer factory's names, the ablations, and "embree-robust" (Embree with EmbreeOptions::robust).
 bool is_known_method(std::string_view method);
 
 /// The DACRT methods (afra, ours and its ablations) must agree ray for ray; Embree may differ on ties.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bench_methods.h"
+#include "scene_naming.h"
 
 namespace dacrt::bench {
 namespace {
@@ -68,17 +69,20 @@ std::string bench_usage() {
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
       "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
-      "                   [--double-miss right|neither]\n"
+      "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
-      "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable;\n"
-      "               default: every procedural scene\n"
+      "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable, each scene\n"
+      "               once; default: every procedural scene. A file is named by the shortest suffix of its path\n"
+      "               (without the extension) that no other scene of the run has, scene.gltf/scene.glb by its\n"
+      "               folder: a/scene.gltf and b/scene.gltf are \"a\" and \"b\"\n"
       "  --sizes L    square image sizes (default 512,1024)\n"
       "  --spp N      camera rays per pixel (default 4)\n"
       "  --kinds L    primary: camera rays; secondary: mirror rays from the primary hits; diffuse:\n"
-      "               cosine-distributed bounces from the primary hits (default primary)\n"
-      "  --methods L  afra, ours, embree, naive, ours-no-split-cost, ours-no-order, ours-no-skip\n"
-      "               (default afra,ours,embree)\n"
+      "               cosine-distributed bounces from the primary hits (default primary). The primary hits\n"
+      "               that secondary rays start from are Embree's, whichever methods are measured\n"
+      "  --methods L  afra, ours, embree, embree-robust (Embree with RTC_SCENE_FLAG_ROBUST), naive,\n"
+      "               ours-no-split-cost, ours-no-order, ours-no-skip (default afra,ours,embree)\n"
       "  --threads N  threads per trace (default 1, the seed paper's setting)\n"
       "  --ablation   also run ours with each of its three mechanisms switched off in turn\n"
       "  --json F     write every result, with all counters, to F\n"
@@ -90,6 +94,25 @@ std::string bench_usage() {
       "  --chunks-per-thread N  with --threads > 1, the DACRT stream is cut into threads * N pieces\n"
       "  --double-miss M  where ours counts a sample that misses both candidate boxes: right (Nabata et al.\n"
       "               Algorithm 2, default) or neither\n"
+      "  --explain-mismatches N  trace up to N rays per stream and method on which the method and the\n"
+      "               reference disagree again by brute force in double precision, and print who is right:\n"
+      "               tie, self_hit, reference_wrong, other_wrong, edge_graze or unexplained (see\n"
+      "               bench/mismatch_explainer.h), with counts by reason and a few examples\n"
+      "  --explain-csv F  write every ray checked by --explain-mismatches to F as CSV\n"
+      "\n"
+      "Hits are compared with the first DACRT method given (the reference). Per ray: identical (same\n"
+      "triangle, same t), t_ulp_difference (same triangle, t within tolerance), t_mismatch (same triangle,\n"
+      "t beyond it), tie (another triangle at the same distance that a double-precision check confirms the\n"
+      "ray meets: coplanar duplicates, shared edges) or mismatch (hit vs miss, another triangle at another\n"
+      "distance, or a triangle the ray does not meet). Tolerance: |t_a - t_b| <= 1e-5 max(t_a, t_b)\n"
+      "+ 64 FLT_EPSILON s / |d|, s the largest |coordinate| of the origin and the hit point; an edge may be\n"
+      "missed by 64 FLT_EPSILON s. DACRT methods must be identical to each other on every ray.\n"
+      "JSON: {\"machine\": {...}, \"results\": [{\"scene\" (the name above), \"scene_file\" (the path as given, null\n"
+      "for a procedural scene), \"triangles\", \"size\", \"spp\", \"kind\", \"method\", \"threads\", \"rays\",\n"
+      "\"build_ms\", \"trace_ms\", the tracer's counters, \"hits\", \"reference\", \"identical\",\n"
+      "\"t_ulp_differences\", \"t_mismatches\", \"ties\", \"mismatches\", \"explained\" (with\n"
+      "--explain-mismatches: {\"disagreements\", \"sample\", and a count per class}), memory, \"seed\",\n"
+      "\"repeat\"}]}.\n"
       "Exit status: 0 on success, 2 for bad arguments, 1 for other errors, 3 when two DACRT methods\n"
       "disagree on some ray's closest hit (the results are still printed and written).\n";
 }
@@ -142,6 +165,7 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
           std::string known;
           for (const std::string& name : tracer_names()) known += name + ", ";
           for (const std::string& name : ablation_method_names()) known += name + ", ";
+          known += "embree-robust, ";
           known.resize(known.size() - 2);
           throw std::invalid_argument("--methods: unknown method '" + m + "' (known: " + known + ")");
         }
@@ -163,6 +187,11 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       const std::string v = take_value();
       if (v != "right" && v != "neither") throw std::invalid_argument("--double-miss: expected right or neither, got '" + v + "'");
       o.dacrt.double_miss_counts_right = v == "right";
+    } else if (option == "--explain-mismatches") {
+      o.explain_mismatches = parse_integer<size_t>(option, take_value(), 0, size_t(1) << 32);
+    } else if (option == "--explain-csv") {
+      o.explain_csv_path = take_value();
+      if (o.explain_csv_path.empty()) throw std::invalid_argument("--explain-csv: empty file name");
     } else if (option == "--bins") {
       o.dacrt.bin_count = parse_integer(option, take_value(), 2, 64);
     } else if (option == "--leaf-rays") {
@@ -180,6 +209,10 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       throw std::invalid_argument("--sizes/--spp: " + std::to_string(size) + "^2 x " + std::to_string(o.spp) +
                                   " rays exceed 2^32 - 1");
     }
+  }
+  label_scenes(o.scenes);  // throws for a scene given twice
+  if (!o.explain_csv_path.empty() && o.explain_mismatches == 0) {
+    throw std::invalid_argument("--explain-csv needs --explain-mismatches N");
   }
   if (o.ablation) {
     for (const std::string& m : ablation_method_names()) {

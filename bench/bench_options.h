@@ -25,6 +25,10 @@ struct BenchOptions {
   int repeat = 1;                                     ///< runs per trace; the minimum time is reported
   KernelIsa isa = KernelIsa::automatic;
   DacrtConfig dacrt;                                  ///< shared parameters of afra and ours (--bins, --leaf-*)
+  /// --explain-mismatches N: check up to N disagreeing rays per stream and method against the double-precision
+  /// oracle and report their classes (mismatch_explainer.h); 0 = off.
+  size_t explain_mismatches = 0;
+  std::string explain_csv_path;                       ///< --explain-csv F: every checked ray as a CSV line
   bool help = false;
 };
 

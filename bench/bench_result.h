@@ -1,15 +1,19 @@
 #pragma once
 // One measured trace: a method on one stream (scene x image size x ray kind), with every counter it reported.
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "mismatch_explainer.h"
 #include "trace/trace_stats.h"
 
 namespace dacrt::bench {
 
 struct BenchResult {
-  std::string scene;
+  std::string scene;            ///< unique within the run (scene_naming.h)
+  std::optional<std::string> scene_file;  ///< the glTF path as given; none for a procedural scene
   uint64_t triangles = 0;
   int size = 0;                ///< image width = height
   int spp = 0;
@@ -22,9 +26,21 @@ struct BenchResult {
   double trace_ms = 0;         ///< TraceStats::trace_ms, the fastest of --repeat runs
   TraceStats stats;            ///< counters of the last run (the methods are deterministic)
 
+  // Against the reference (hit_comparison.h has the rule and the tolerances). Every ray is in exactly one of
+  // identical, t_ulp_differences, t_mismatches, ties and mismatches.
   std::string reference;       ///< the method whose hits these were compared with (empty for itself)
-  uint64_t mismatches = 0;     ///< rays whose closest triangle differs from the reference's
-  uint64_t t_mismatches = 0;   ///< rays with the same triangle but a different t (bitwise)
+  uint64_t identical = 0;      ///< same triangle (or both miss), same t bit for bit
+  uint64_t t_ulp_differences = 0;  ///< same triangle, t differs within tolerance
+  uint64_t t_mismatches = 0;   ///< same triangle, t beyond tolerance
+  uint64_t ties = 0;           ///< another triangle at the same distance, both confirmed by the oracle
+  uint64_t mismatches = 0;     ///< a different answer: hit vs miss, t beyond tolerance, or a triangle not met
+
+  /// --explain-mismatches: the double-precision oracle's classes over a sample of the disagreements
+  /// (mismatch_explainer.h), indexed by DisagreementClass; `explained` is false when not asked.
+  bool explained = false;
+  uint64_t explained_disagreements = 0;
+  uint64_t explained_sample = 0;
+  std::array<uint64_t, kDisagreementClasses> explained_counts{};
 
   // Memory, from /proc/self/status around the trace calls (see bench_runner.cpp for what each measures).
   double rss_before_mb = 0;

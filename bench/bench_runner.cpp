@@ -3,13 +3,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 #include "bench_methods.h"
 #include "bench_streams.h"
+#include "double_oracle.h"
+#include "hit_comparison.h"
 #include "memory_probe.h"
+#include "mismatch_explainer.h"
+#include "mismatch_report.h"
+#include "scene_naming.h"
 #include "scene/procedural_scenes.h"
 #include "scene/scene_source.h"
 
@@ -69,14 +77,20 @@ BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, bool grow
   return r;
 }
 
-void compare_hits(const HitStream& reference, const HitStream& hits, BenchResult& r) {
+/// Whether comparing these hits needs the double-precision oracle: some ray hits different triangles on both sides.
+bool triangles_differ(const HitStream& reference, const HitStream& hits) {
   for (size_t i = 0; i < hits.size(); ++i) {
-    if (hits.prim[i] != reference.prim[i]) {
-      ++r.mismatches;
-    } else if (hits.hit(i) && hits.t[i] != reference.t[i]) {
-      ++r.t_mismatches;
-    }
+    if (hits.prim[i] != reference.prim[i] && hits.hit(i) && reference.hit(i)) return true;
   }
+  return false;
+}
+
+void store_counts(const HitCounts& c, BenchResult& r) {
+  r.identical = c.identical;
+  r.t_ulp_differences = c.t_ulp_differences;
+  r.t_mismatches = c.t_mismatches;
+  r.ties = c.ties;
+  r.mismatches = c.mismatches;
 }
 
 }  // namespace
@@ -84,6 +98,14 @@ void compare_hits(const HitStream& reference, const HitStream& hits, BenchResult
 BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
   BenchRun run;
   const std::vector<std::string> scene_names = options.scenes.empty() ? procedural_scene_names() : options.scenes;
+  const std::vector<SceneLabel> labels = label_scenes(scene_names);
+  const HitTolerance tolerance;
+  std::ofstream csv;
+  if (!options.explain_csv_path.empty()) {
+    csv.open(options.explain_csv_path);
+    if (!csv) throw std::runtime_error("cannot open '" + options.explain_csv_path + "' for writing");
+  }
+  bool csv_header = true;
   TracerOptions tracer_options;
   tracer_options.threads = options.threads;
   tracer_options.isa = options.isa;
@@ -98,10 +120,18 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
   const bool needs_primary_hits = std::any_of(options.kinds.begin(), options.kinds.end(),
                                               [](const std::string& k) { return k != "primary"; });
 
-  for (const std::string& scene_name : scene_names) {
-    const LoadedScene scene = load_scene(scene_name);
-    log << "scene " << scene.name << ": " << scene.mesh.triangle_count() << " triangles, camera "
+  for (size_t s = 0; s < scene_names.size(); ++s) {
+    const LoadedScene scene = load_scene(scene_names[s]);
+    const SceneLabel& label = labels[s];
+    log << "scene " << label.name << (label.file ? " (" + *label.file + ")" : std::string()) << ": "
+        << scene.mesh.triangle_count() << " triangles, camera "
         << (scene.camera_from_file ? "from the file" : "framing the bounds") << "\n";
+    // Built on first need: 120 bytes per triangle, only where two methods return different triangles.
+    std::optional<DoubleOracle> oracle;
+    const auto get_oracle = [&]() -> const DoubleOracle& {
+      if (!oracle) oracle.emplace(scene.mesh);
+      return *oracle;
+    };
     std::vector<BuiltTracer> tracers;
     for (const std::string& m : order) {
       BuiltTracer b{m, make_bench_tracer(m, tracer_options)};
@@ -133,7 +163,8 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
         for (BuiltTracer& b : tracers) {
           BenchResult r = measure(*b.tracer, rays, options.repeat, rays.size() > b.largest_stream, hits);
           b.largest_stream = std::max(b.largest_stream, rays.size());
-          r.scene = scene.name;
+          r.scene = label.name;
+          r.scene_file = label.file;
           r.triangles = scene.mesh.triangle_count();
           r.size = size;
           r.spp = options.spp;
@@ -145,21 +176,40 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
             reference_hits = std::move(hits);
           } else {
             r.reference = reference;
-            compare_hits(reference_hits, hits, r);
+            const DoubleOracle* judge = triangles_differ(reference_hits, hits) ? &get_oracle() : nullptr;
+            store_counts(compare_hits(rays, reference_hits, hits, judge, tolerance), r);
           }
-          log << "  " << scene.name << " " << size << " " << std::left << std::setw(9) << kind << " "
+          log << "  " << label.name << " " << size << " " << std::left << std::setw(9) << kind << " "
               << std::setw(20) << b.method << std::right << std::fixed << std::setprecision(1) << std::setw(10)
               << r.trace_ms << " ms " << std::setprecision(2) << std::setw(8) << r.mrays_per_s() << " Mrays/s  "
               << r.rays << " rays, " << r.hits << " hits";
-          if (!r.reference.empty()) log << ", " << r.mismatches << " mismatches vs " << reference;
+          if (!r.reference.empty()) {
+            log << "; vs " << reference << ": " << r.mismatches << " mismatches, " << r.t_mismatches
+                << " t mismatches, " << r.ties << " ties, " << r.t_ulp_differences << " t ulp differences";
+          }
           log << "\n";
-          if (!r.reference.empty() && is_dacrt_method(b.method) && is_dacrt_method(reference) &&
-              (r.mismatches > 0 || r.t_mismatches > 0)) {
+          const uint64_t not_identical = r.t_ulp_differences + r.t_mismatches + r.ties + r.mismatches;
+          if (!r.reference.empty() && is_dacrt_method(b.method) && is_dacrt_method(reference) && not_identical > 0) {
             ++run.dacrt_disagreements;
-            log << "!!!!!!!! WARNING: " << b.method << " and " << reference << " disagree on " << scene.name << " "
-                << size << " " << kind << ": " << r.mismatches << " rays hit different triangles, "
-                << r.t_mismatches << " the same triangle at a different t (of " << r.rays
+            log << "!!!!!!!! WARNING: " << b.method << " and " << reference << " disagree on " << label.name << " "
+                << size << " " << kind << ": " << r.mismatches + r.ties << " rays hit different triangles, "
+                << r.t_mismatches + r.t_ulp_differences << " the same triangle at a different t (of " << r.rays
                 << " rays). DACRT methods must agree exactly. !!!!!!!!\n";
+          }
+          if (!r.reference.empty() && options.explain_mismatches > 0) {
+            const std::vector<uint32_t> origins = streams.origin_triangles(kind);
+            const MismatchExplanation e = explain_mismatches(get_oracle(), rays, reference_hits, hits, &origins,
+                                                             options.explain_mismatches, tolerance);
+            if (e.disagreements > 0) print_explanation(e, reference, b.method, 2, "    ", log);
+            r.explained = true;
+            r.explained_disagreements = e.disagreements;
+            r.explained_sample = e.sample.size();
+            r.explained_counts = e.counts;
+            if (csv.is_open()) {
+              write_explanation_csv(e, rays, label.name + "/" + std::to_string(size) + "/" + kind + "/" + b.method,
+                                    csv_header, csv);
+              csv_header = false;
+            }
           }
           log.flush();
           run.results.push_back(std::move(r));

@@ -18,9 +18,16 @@ const RayStream& BenchStreams::stream(const std::string& kind, Tracer& primary_t
     primary_tracer.trace_closest(primary_, *primary_hits_);
   }
   derived_ = RayStream{};  // free the previous kind's stream before making the next
-  derived_ = kind == "secondary" ? make_mirror_rays(primary_, *primary_hits_, scene_.mesh)
-                                 : make_diffuse_rays(primary_, *primary_hits_, scene_.mesh, seed_);
+  derived_ = kind == "secondary" ? make_mirror_rays(primary_, *primary_hits_, scene_.mesh, &derived_parent_)
+                                 : make_diffuse_rays(primary_, *primary_hits_, scene_.mesh, seed_, &derived_parent_);
   return derived_;
+}
+
+std::vector<uint32_t> BenchStreams::origin_triangles(const std::string& kind) const {
+  if (kind == "primary") return std::vector<uint32_t>(primary_.size(), HitStream::kNoHit);
+  std::vector<uint32_t> out(derived_parent_.size());
+  for (size_t k = 0; k < out.size(); ++k) out[k] = primary_hits_->prim[derived_parent_[k]];
+  return out;
 }
 
 std::optional<size_t> BenchStreams::primary_hit_count() const {

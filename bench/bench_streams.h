@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rays/ray_stream.h"
 #include "scene/loaded_scene.h"
@@ -25,12 +26,17 @@ class BenchStreams {
   /// Camera rays that hit something, once a secondary kind has been asked for.
   std::optional<size_t> primary_hit_count() const;
 
+  /// For each ray of the last stream: the triangle it starts from (the primary hit it continues), or
+  /// HitStream::kNoHit for camera rays. Lets --explain-mismatches tell a self-hit from another hit.
+  std::vector<uint32_t> origin_triangles(const std::string& kind) const;
+
  private:
   const LoadedScene& scene_;
   uint64_t seed_;
   RayStream primary_;
   std::optional<HitStream> primary_hits_;
   RayStream derived_;
+  std::vector<uint32_t> derived_parent_;  // primary ray index of each derived ray
 };
 
 }  // namespace dacrt::bench

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "machine_info.h"
+#include "mismatch_explainer.h"
 
 namespace dacrt::bench {
 namespace {
@@ -14,6 +15,8 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
   const TraceStats& s = r.stats;
   nlohmann::json j{
       {"scene", r.scene},
+      // The glTF file as given on the command line; null for a procedural scene.
+      {"scene_file", r.scene_file ? nlohmann::json(*r.scene_file) : nlohmann::json(nullptr)},
       {"triangles", r.triangles},
       {"size", r.size},
       {"spp", r.spp},
@@ -36,9 +39,13 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
       {"setup_ms", s.setup_ms},
       {"traverse_ms", s.traverse_ms},
       {"hits", r.hits},
-      {"mismatches", r.mismatches},
-      {"t_mismatches", r.t_mismatches},
+      // Against `reference` (hit_comparison.h): each ray is in exactly one of the five; all 0 for the reference.
       {"reference", r.reference},
+      {"identical", r.identical},
+      {"t_ulp_differences", r.t_ulp_differences},
+      {"t_mismatches", r.t_mismatches},
+      {"ties", r.ties},
+      {"mismatches", r.mismatches},
       {"mrays_per_s", r.mrays_per_s()},
       // NaN (peak not resettable) is written as null by nlohmann-json.
       {"peak_rss_mb", r.peak_rss_mb},
@@ -49,6 +56,13 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
       {"seed", options.seed},
       {"repeat", options.repeat},
   };
+  if (r.explained) {
+    nlohmann::json e{{"disagreements", r.explained_disagreements}, {"sample", r.explained_sample}};
+    for (size_t c = 0; c < kDisagreementClasses; ++c) {
+      e[disagreement_class_name(DisagreementClass(c))] = r.explained_counts[c];
+    }
+    j["explained"] = e;
+  }
   return j;
 }
 

@@ -128,15 +128,19 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
   for (const BenchResult& r : results) {
     if (!r.reference.empty()) reference = r.reference;
   }
-  Column mismatch{"mismatches vs " + (reference.empty() ? std::string("-") : reference), true, {}};
+  // Mismatches and, apart, ties (another triangle at the same distance, confirmed in double): nothing hidden.
+  Column mismatch{"mismatches (ties) vs " + (reference.empty() ? std::string("-") : reference), true, {}};
   for (const Row& row : rows) {
     std::string cell;
     for (const std::string& m : methods) {
       const BenchResult* r = row.get(m);
       if (!r || r->reference.empty()) continue;
-      const bool bad = is_dacrt_method(m) && is_dacrt_method(r->reference) && (r->mismatches || r->t_mismatches);
-      if (r->mismatches == 0 && !bad) continue;
-      cell += (cell.empty() ? "" : ", ") + m + " " + std::to_string(r->mismatches) + (bad ? " (!!)" : "");
+      const uint64_t different = r->mismatches + r->t_mismatches;
+      const uint64_t not_identical = different + r->ties + r->t_ulp_differences;
+      const bool bad = is_dacrt_method(m) && is_dacrt_method(r->reference) && not_identical > 0;
+      if (different == 0 && r->ties == 0 && !bad) continue;
+      cell += (cell.empty() ? "" : ", ") + m + " " + std::to_string(different) +
+              (r->ties ? " (" + std::to_string(r->ties) + ")" : std::string()) + (bad ? " (!!)" : "");
     }
     mismatch.cells.push_back(cell.empty() ? "0" : cell);
   }

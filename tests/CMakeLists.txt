@@ -2,11 +2,18 @@
 # Files named *_test.cpp are picked up by the glob below.
 file(GLOB_RECURSE DACRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER DACRT_TEST_SOURCES EXCLUDE REGEX "/tests/server/")
+# tests/bench checks dacrt-bench's rules (bench/, the dacrt::bench library); without the bench there is nothing to test.
+if(NOT TARGET dacrt::bench)
+  list(FILTER DACRT_TEST_SOURCES EXCLUDE REGEX "/tests/bench/")
+endif()
 add_executable(dacrt_tests ${DACRT_TEST_SOURCES}
   support/test_scenes.cpp
 )
 target_include_directories(dacrt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dacrt_tests PRIVATE dacrt::engine nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+if(TARGET dacrt::bench)
+  target_link_libraries(dacrt_tests PRIVATE dacrt::bench)
+endif()
 # Real scanned scenes live in ../shared/scenes beside the clone; tests that need them skip when it is absent.
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_SHARED_SCENES_DIR="${CMAKE_SOURCE_DIR}/../shared/scenes")
