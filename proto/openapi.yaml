@@ -151,8 +151,8 @@ paths:
           description: only jobs in this state; the enum name or its short form (queued, running, ...)
           schema:
             type: string
-            enum: [JOB_STATE_QUEUED, JOB_STATE_RUNNING, JOB_STATE_SUCCEEDED, JOB_STATE_FAILED, JOB_STATE_CANCELLED,
-                   queued, running, succeeded, failed, cancelled]
+            enum: [JOB_STATE_QUEUED, JOB_STATE_RUNNING, JOB_STATE_CANCELLING, JOB_STATE_SUCCEEDED, JOB_STATE_FAILED,
+                   JOB_STATE_CANCELLED, queued, running, cancelling, succeeded, failed, cancelled]
         - name: limit
           in: query
           required: false
@@ -185,10 +185,17 @@ paths:
         default: {$ref: '#/components/responses/Error'}
     delete:
       operationId: cancelJob
-      summary: Cancel a queued or running job (a running render stops within a second)
+      summary: Cancel a queued or running job
+      description: |
+        Answers at once, without waiting for a render. A queued job is returned CANCELLED. A running job is
+        returned CANCELLING: the request is recorded (on disk, in its history as "cancel requested by the client")
+        and its render is being stopped; poll GET /v1/jobs/{id} or watch /v1/jobs/{id}/events for CANCELLED, which
+        follows once the render has stopped and its partial files are removed (a running job never succeeds after
+        this). A job that is already CANCELLING is returned unchanged. 409 once the job has succeeded, failed or
+        been cancelled.
       responses:
         '200':
-          description: the job after the cancellation
+          description: the job after the request (CANCELLED when it was queued, CANCELLING when it was running)
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
@@ -263,8 +270,9 @@ paths:
       description: |
         One event now and one after every change of state or progress ("event: job", "id: <version>", "data:
         <the Job as one line of JSON>"); changes faster than the client reads are merged into the newest. The
-        stream ends after an event with a final state (succeeded, failed, cancelled). An idle stream gets a
-        comment line (": keep-alive") every 15 s. 429 when too many streams are open.
+        stream ends after an event with a final state (succeeded, failed, cancelled; not cancelling, which is
+        followed by cancelled). An idle stream gets a comment line (": keep-alive") every 15 s. 429 when too many
+        streams are open.
       responses:
         '200':
           description: the event stream
@@ -510,8 +518,13 @@ components:
 
     JobState:
       type: string
+      description: |
+        QUEUED -> RUNNING -> SUCCEEDED or FAILED. Cancelling makes a QUEUED job CANCELLED at once and a RUNNING one
+        CANCELLING, then CANCELLED once its render has stopped. SUCCEEDED, FAILED and CANCELLED are final;
+        CANCELLING is not (its outputs are not ready, as for a running job). A restart queues QUEUED and RUNNING
+        jobs again and makes CANCELLING ones CANCELLED.
       enum: [JOB_STATE_UNSPECIFIED, JOB_STATE_QUEUED, JOB_STATE_RUNNING, JOB_STATE_SUCCEEDED, JOB_STATE_FAILED,
-             JOB_STATE_CANCELLED]
+             JOB_STATE_CANCELLED, JOB_STATE_CANCELLING]
     StateChange:
       type: object
       properties:

@@ -61,7 +61,8 @@ int run_server(const ServerOptions& options, const sigset_t& stop_signals) {
   std::fprintf(stderr, "dacrt-server: %s, stopping\n", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
 
   // gRPC first gets a short grace period for calls in flight (watch streams are cut after it), then HTTP stops
-  // (HttpThread), then the Backend cancels running renders, which stay queued on disk for the next start.
+  // (HttpThread), then the Backend stops running renders, which stay queued on disk for the next start (jobs their
+  // clients were cancelling end CANCELLED instead).
   grpc->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   grpc->Wait();
   return 0;

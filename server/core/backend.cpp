@@ -91,7 +91,7 @@ struct Backend::State {
         bounds{config.limits, hardware_threads()},
         scenes(scenes_folder, uploads_folder, config.loaded_scene_cache, config.limits),
         jobs(jobs_folder),
-        runner(scenes, jobs, metrics, config.threads_per_job) {}
+        runner(scenes, jobs, metrics, config.threads_per_job, config.max_paths_per_wave) {}
 
   ServiceConfig config;
   DataFolderLock lock;  // before anything touches the folder
@@ -118,7 +118,9 @@ struct Backend::State {
 
 Backend::Backend(ServiceConfig config) : state_(std::make_unique<State>(std::move(config))) {
   State& s = *state_;
-  for (std::string& id : s.jobs.recover()) s.queue.push(std::move(id));
+  JobStore::Recovered recovered = s.jobs.recover();
+  for (size_t i = 0; i < recovered.cancelled; ++i) s.metrics.count_finished("cancelled", 0.0);
+  for (std::string& id : recovered.requeued) s.queue.push(std::move(id));
   s.workers = std::make_unique<WorkerPool>(s.config.workers, s.queue,
                                            [&s](const std::string& id, int worker) { s.runner.run(id, worker); });
 }
@@ -128,6 +130,26 @@ Backend::~Backend() {
   s.stopping = true;
   s.jobs.stop_all();  // running renders stop within milliseconds and stay "running" on disk
   s.workers->stop();
+  // A job the client cancelled is never run again. Its worker finishes it as CANCELLED even when the shutdown
+  // stopped the render, but a cancel that arrived after the worker had already let go of the job for the shutdown
+  // leaves it CANCELLING: finish it here (and a start after a crash does the same with the record on disk).
+  for (const v1::Job& job : s.jobs.list(v1::JOB_STATE_CANCELLING, 0)) {
+    try {
+      remove_job_outputs(s.jobs.job_folder(job.id()));
+      s.jobs.update(
+          job.id(),
+          [&](JobEntry& e) {
+            if (e.job.state() != v1::JOB_STATE_CANCELLING) return false;
+            change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled: the server stopped while it was being cancelled");
+            e.job.mutable_progress()->set_phase("done");
+            s.metrics.count_finished("cancelled", 0.0);
+            return true;
+          },
+          JobStore::Durability::on_disk);
+    } catch (const std::exception&) {
+      // The record could not be written: it stays CANCELLING on disk, and the next start cancels it.
+    }
+  }
 }
 
 const ServiceConfig& Backend::config() const { return state_->config; }
@@ -228,43 +250,43 @@ std::vector<v1::Job> Backend::list_jobs(v1::JobState state, int limit) const {
 v1::Job Backend::cancel_job(const std::string& id) {
   State& s = *state_;
   if (!is_job_id(id)) job_not_found(id);
-  bool was_final = false;
-  v1::JobState final_state = v1::JOB_STATE_UNSPECIFIED;
-  s.jobs.update(
+  // One atomic step under the store's lock, so that the worker sees either the job before the request (and
+  // starts or finishes it as usual) or the request (and honours it); the change is on disk before the answer.
+  v1::JobState before = v1::JOB_STATE_UNSPECIFIED;
+  const v1::Job after = s.jobs.update(
       id,
       [&](JobEntry& e) {
-        if (is_final_state(e.job.state())) {
-          was_final = true;
-          final_state = e.job.state();
-          return false;
+        before = e.job.state();
+        switch (before) {
+          case v1::JOB_STATE_QUEUED:
+            // No worker has started it: it is cancelled here. A worker that has just taken it from the queue
+            // finds it no longer queued and leaves it.
+            e.control->cancel_requested = true;
+            e.control->stop = true;
+            change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled by the client while queued");
+            e.job.mutable_progress()->set_phase("done");
+            s.metrics.count_finished("cancelled", 0.0);
+            return true;
+          case v1::JOB_STATE_RUNNING:
+            // Its worker stops the render, removes what it wrote and then makes it CANCELLED.
+            e.control->cancel_requested = true;
+            e.control->stop = true;
+            change_state(e.job, v1::JOB_STATE_CANCELLING, "cancel requested by the client");
+            return true;
+          default:
+            return false;  // already cancelling (answered as it is), or finished (refused below)
         }
-        e.control->cancel_requested = true;
-        e.control->stop = true;
-        return false;  // the state changes below, or in the worker
       },
-      JobStore::Durability::memory_only);
-  if (was_final) {
+      JobStore::Durability::on_disk);
+  if (is_final_state(before)) {
     throw ApiError(ErrorCode::conflict, "the job " + id + " has already " +
-                                            (final_state == v1::JOB_STATE_SUCCEEDED ? "succeeded"
-                                             : final_state == v1::JOB_STATE_FAILED  ? "failed"
-                                                                                    : "been cancelled"),
+                                            (before == v1::JOB_STATE_SUCCEEDED ? "succeeded"
+                                             : before == v1::JOB_STATE_FAILED  ? "failed"
+                                                                               : "been cancelled"),
                    "id");
   }
-  if (s.queue.remove(id)) {
-    // It was waiting: no worker will see it, so it is cancelled here.
-    s.jobs.update(
-        id,
-        [&](JobEntry& e) {
-          change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled by the client while queued");
-          e.job.mutable_progress()->set_phase("done");
-          s.metrics.count_finished("cancelled", 0.0);
-          return true;
-        },
-        JobStore::Durability::on_disk);
-    return s.jobs.snapshot(id).job;
-  }
-  // A worker has it (or is about to start it, and will see the request): wait until it lets go.
-  return s.jobs.wait_until_final(id, std::chrono::seconds(2));
+  if (before == v1::JOB_STATE_QUEUED) s.queue.remove(id);  // false when a worker took it just now: it skips it
+  return after;
 }
 
 JobSnapshot Backend::wait_for_change(const std::string& id, uint64_t seen_version,
@@ -316,8 +338,8 @@ std::string Backend::metrics_text() const {
   const State& s = *state_;
   MetricGauges g;
   const std::map<v1::JobState, size_t> counts = s.jobs.count_by_state();
-  for (const v1::JobState state : {v1::JOB_STATE_QUEUED, v1::JOB_STATE_RUNNING, v1::JOB_STATE_SUCCEEDED,
-                                   v1::JOB_STATE_FAILED, v1::JOB_STATE_CANCELLED}) {
+  for (const v1::JobState state : {v1::JOB_STATE_QUEUED, v1::JOB_STATE_RUNNING, v1::JOB_STATE_CANCELLING,
+                                   v1::JOB_STATE_SUCCEEDED, v1::JOB_STATE_FAILED, v1::JOB_STATE_CANCELLED}) {
     const auto found = counts.find(state);
     g.jobs_by_state[job_state_name(state)] = found == counts.end() ? 0 : found->second;
   }

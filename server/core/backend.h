@@ -53,10 +53,11 @@ class Backend {
  public:
   /// Opens (or creates) config.data_dir: reads every stored scene and job record, removes leftovers of
   /// interrupted writes, puts jobs that were queued or running back in the queue (with the reason "requeued after
-  /// a server restart"), and starts the workers. Throws ApiError(internal) when the folder cannot be used, and
+  /// a server restart"), makes jobs that were being cancelled CANCELLED, and starts the workers. Throws ApiError(internal) when the folder cannot be used, and
   /// std::invalid_argument for a bad config.
   explicit Backend(ServiceConfig config);
-  /// Stops the workers: running renders are cancelled and stay queued on disk, so the next start runs them again.
+  /// Stops the workers: running renders are stopped and stay queued on disk, so the next start runs them again;
+  /// a job the client was cancelling ends CANCELLED.
   ~Backend();
   Backend(const Backend&) = delete;
   Backend& operator=(const Backend&) = delete;
@@ -84,15 +85,17 @@ class Backend {
   v1::Job get_job(const std::string& id) const;  ///< ApiError(not_found)
   /// Newest first; state UNSPECIFIED lists all; limit 0: all.
   std::vector<v1::Job> list_jobs(v1::JobState state = v1::JOB_STATE_UNSPECIFIED, int limit = 0) const;
-  /// A queued job is cancelled at once; a running one is asked to stop and this waits (up to 2 s) until its
-  /// worker has let go of it. Returns the job after. ApiError(not_found); ApiError(conflict) when it had already
-  /// finished (succeeded, failed or cancelled).
+  /// Never waits for a render. A queued job is cancelled at once (CANCELLED). A running one becomes CANCELLING
+  /// (the request in its history, on disk before this returns) and its worker makes it CANCELLED once the render
+  /// has stopped and its partial outputs are removed, even when the render had already finished; watch it with
+  /// wait_for_change. A cancelling job is returned unchanged. Returns the job after. ApiError(not_found);
+  /// ApiError(conflict) when it had already finished (succeeded, failed or cancelled).
   v1::Job cancel_job(const std::string& id);
   /// Waits until the job's version exceeds `seen_version` or `timeout` passes; returns the snapshot then (its
   /// version equals seen_version after a timeout without change). ApiError(not_found).
   JobSnapshot wait_for_change(const std::string& id, uint64_t seen_version, std::chrono::milliseconds timeout) const;
   /// ApiError(not_found) for an unknown job; ApiError(not_ready) naming the state for a job that has not
-  /// succeeded.
+  /// succeeded (queued, running, cancelling, ...).
   OutputFile output_file(const std::string& job_id, v1::OutputKind kind) const;
   /// The full statistics report of a succeeded job (stats.json) plus the summary (GetStatistics).
   v1::Statistics statistics(const std::string& job_id) const;

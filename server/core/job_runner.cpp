@@ -75,8 +75,13 @@ std::string seconds_text(double ms) {
 
 }  // namespace
 
-JobRunner::JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job)
-    : scenes_(scenes), jobs_(jobs), metrics_(metrics), threads_per_job_(std::max(1, threads_per_job)) {}
+JobRunner::JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job,
+                     uint64_t max_paths_per_wave)
+    : scenes_(scenes),
+      jobs_(jobs),
+      metrics_(metrics),
+      threads_per_job_(std::max(1, threads_per_job)),
+      max_paths_per_wave_(max_paths_per_wave) {}
 
 std::optional<JobRunner::Started> JobRunner::start(const std::string& id, int worker_number,
                                                   Clock::time_point now) {
@@ -85,13 +90,8 @@ std::optional<JobRunner::Started> JobRunner::start(const std::string& id, int wo
     jobs_.update(
         id,
         [&](JobEntry& e) {
-          if (e.job.state() != v1::JOB_STATE_QUEUED) return false;  // cancelled while it waited
-          if (e.control->cancel_requested) {
-            change_state(e.job, v1::JOB_STATE_CANCELLED, "cancelled by the client before it started");
-            e.job.mutable_progress()->set_phase("done");
-            metrics_.count_finished("cancelled", 0.0);
-            return true;
-          }
+          // Cancelled while it waited (Backend::cancel_job made it CANCELLED under this lock): nothing to run.
+          if (e.job.state() != v1::JOB_STATE_QUEUED) return false;
           e.job.set_attempts(e.job.attempts() + 1);
           change_state(e.job, v1::JOB_STATE_RUNNING,
                        "worker " + std::to_string(worker_number) + " started it (attempt " +
@@ -135,18 +135,25 @@ void JobRunner::run(const std::string& id, int worker_number) {
   const std::filesystem::path folder = jobs_.job_folder(id);
   ProgressPublisher progress(jobs_, id);
   // The metrics change under the store's lock with the state, so a scrape never sees a job finished that the
-  // counters have not counted yet.
-  const auto finish = [&](v1::JobState state, const std::string& reason, const std::function<void(v1::Job&)>& fill) {
+  // counters have not counted yet. A cancel request of the client (the job is CANCELLING) wins over any other
+  // ending, checked under the same lock as Backend::cancel_job sets it: then nothing changes and this returns
+  // false, and the caller removes the outputs and finishes the job as cancelled.
+  const auto finish = [&](v1::JobState state, const std::string& reason,
+                          const std::function<void(v1::Job&)>& fill) -> bool {
+    bool finished = false;
     jobs_.update(
         id,
         [&](JobEntry& e) {
+          if (state != v1::JOB_STATE_CANCELLED && e.control->cancel_requested) return false;
           if (fill) fill(e.job);
           change_state(e.job, state, reason);
           e.job.mutable_progress()->set_phase("done");
           metrics_.count_finished(job_state_name(state), ms_between(started, Clock::now()) / 1000.0);
+          finished = true;
           return true;
         },
         JobStore::Durability::on_disk);
+    return finished;
   };
 
   v1::Timings timings;  // what was measured so far; the queued time is in the record already
@@ -154,6 +161,11 @@ void JobRunner::run(const std::string& id, int worker_number) {
     const double queued_ms = job.timings().queued_ms();
     *job.mutable_timings() = timings;
     job.mutable_timings()->set_queued_ms(queued_ms);
+  };
+  // CANCELLING -> CANCELLED, once the render has stopped and nothing it wrote is left.
+  const auto finish_cancelled = [&] {
+    remove_job_outputs(folder);
+    finish(v1::JOB_STATE_CANCELLED, "cancelled by the client", record_timings);
   };
   try {
     const Clock::time_point load_start = Clock::now();
@@ -164,6 +176,7 @@ void JobRunner::run(const std::string& id, int worker_number) {
 
     RenderSettings settings = render_settings_for(spec, threads_per_job_);
     settings.cancel = &control->stop;
+    if (max_paths_per_wave_ > 0) settings.max_paths_per_wave = max_paths_per_wave_;
     const RenderResult result = render(*scene.scene, settings, [&](const RenderProgress& p) {
       // render()'s own "done" is our "write"; the job is done when its files are.
       if (p.phase != "done") progress.publish(kRenderStart + (kRenderEnd - kRenderStart) * p.fraction, p.phase, p.bounce);
@@ -179,32 +192,36 @@ void JobRunner::run(const std::string& id, int worker_number) {
     const Clock::time_point write_start = Clock::now();
     write_job_outputs(folder, *scene.scene, scene.hash, settings, result);
     timings.set_write_ms(ms_between(write_start, Clock::now()));
-    if (control->cancel_requested) throw RenderCancelled();  // the client asked while the files were written
-
-    finish(v1::JOB_STATE_SUCCEEDED, "rendered in " + seconds_text(st.total_ms) + " (" + settings.method + ")",
-           [&](v1::Job& job) {
-             metrics_.add_render(settings.method, st.rays, st.total_ms / 1000.0);
-             record_timings(job);
-             fill_statistics(*job.mutable_statistics(), st);
-             job.mutable_progress()->set_fraction(1.0);
-           });
+    // The client may have asked while the files were written, or asks now: then finish() leaves the job
+    // CANCELLING, and it ends cancelled (never CANCELLING -> SUCCEEDED).
+    const bool succeeded =
+        finish(v1::JOB_STATE_SUCCEEDED, "rendered in " + seconds_text(st.total_ms) + " (" + settings.method + ")",
+               [&](v1::Job& job) {
+                 metrics_.add_render(settings.method, st.rays, st.total_ms / 1000.0);
+                 record_timings(job);
+                 fill_statistics(*job.mutable_statistics(), st);
+                 job.mutable_progress()->set_fraction(1.0);
+               });
+    if (!succeeded) finish_cancelled();
   } catch (const RenderCancelled&) {
     remove_job_outputs(folder);
     if (!control->cancel_requested) return;  // a shutdown: the record still says running, so it runs again
-    finish(v1::JOB_STATE_CANCELLED, "cancelled by the client", record_timings);
+    finish_cancelled();
   } catch (const std::bad_alloc&) {
     remove_job_outputs(folder);
-    finish(v1::JOB_STATE_FAILED, "out of memory", [&](v1::Job& job) {
+    const bool failed = finish(v1::JOB_STATE_FAILED, "out of memory", [&](v1::Job& job) {
       record_timings(job);
       job.set_error("out of memory");
     });
+    if (!failed) finish_cancelled();
   } catch (const std::exception& e) {
     remove_job_outputs(folder);
     const std::string message = as_valid_utf8(e.what());
-    finish(v1::JOB_STATE_FAILED, message, [&](v1::Job& job) {
+    const bool failed = finish(v1::JOB_STATE_FAILED, message, [&](v1::Job& job) {
       record_timings(job);
       job.set_error(message);
     });
+    if (!failed) finish_cancelled();
   }
 }
 

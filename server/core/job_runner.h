@@ -4,9 +4,11 @@
 // and statistics, each state change durable before the next step.
 //
 // A job stopped by a shutdown (not by its client) is left as it is: running on disk, so the next start runs it
-// again.
+// again. A job its client cancelled (CANCELLING) always ends CANCELLED, its outputs removed, however far the
+// render had got.
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,8 +21,8 @@ namespace dacrt::server {
 
 class JobRunner {
  public:
-  /// threads_per_job: render threads of a job that asks for 0 (>= 1).
-  JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job);
+  /// threads_per_job: render threads of a job that asks for 0 (>= 1); max_paths_per_wave: 0 for the renderer's.
+  JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job, uint64_t max_paths_per_wave);
 
   /// Runs the queued job `id`; every failure ends up in the job (FAILED with the message), nothing throws.
   void run(const std::string& id, int worker_number);
@@ -30,13 +32,15 @@ class JobRunner {
     v1::RenderJob spec;
     std::shared_ptr<JobControl> control;
   };
-  /// Queued to running (durably), or to cancelled when the client asked first; nullopt when it is not to run.
+  /// Queued to running (durably); nullopt when it is not to run (cancelled while it waited, or the record could
+  /// not be written).
   std::optional<Started> start(const std::string& id, int worker_number, std::chrono::steady_clock::time_point now);
 
   SceneStore& scenes_;
   JobStore& jobs_;
   Metrics& metrics_;
   int threads_per_job_;
+  uint64_t max_paths_per_wave_;
 };
 
 }  // namespace dacrt::server

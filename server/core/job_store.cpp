@@ -5,6 +5,7 @@
 #include "server/core/api_error.h"
 #include "server/core/durable_file.h"
 #include "server/core/ids.h"
+#include "server/core/job_outputs.h"
 #include "server/core/proto_json.h"
 #include "server/core/rfc3339_time.h"
 
@@ -26,6 +27,7 @@ const char* job_state_name(v1::JobState state) {
     case v1::JOB_STATE_SUCCEEDED: return "succeeded";
     case v1::JOB_STATE_FAILED: return "failed";
     case v1::JOB_STATE_CANCELLED: return "cancelled";
+    case v1::JOB_STATE_CANCELLING: return "cancelling";
     default: return "unspecified";
   }
 }
@@ -42,7 +44,7 @@ JobStore::JobStore(std::filesystem::path jobs_folder) : jobs_folder_(std::move(j
 
 std::filesystem::path JobStore::job_folder(const std::string& id) const { return jobs_folder_ / id; }
 
-std::vector<std::string> JobStore::recover() {
+JobStore::Recovered JobStore::recover() {
   std::vector<std::shared_ptr<JobEntry>> found;
   std::error_code error;
   for (const auto& item : std::filesystem::directory_iterator(jobs_folder_, error)) {
@@ -69,7 +71,7 @@ std::vector<std::string> JobStore::recover() {
     if (a->job.created_at() != b->job.created_at()) return a->job.created_at() < b->job.created_at();
     return a->job.id() < b->job.id();
   });
-  std::vector<std::string> requeued;
+  Recovered recovered;
   const auto now = std::chrono::steady_clock::now();
   for (std::shared_ptr<JobEntry>& entry : found) {
     v1::Job& job = entry->job;
@@ -80,12 +82,20 @@ std::vector<std::string> JobStore::recover() {
       job.mutable_progress()->Clear();
       job.mutable_progress()->set_phase("queued");
       write_record(*entry, job, entry->version);
-      requeued.push_back(job.id());
+      recovered.requeued.push_back(job.id());
+    } else if (job.state() == v1::JOB_STATE_CANCELLING) {
+      // The client's cancel was recorded, and then the process ended before the worker let go: honour it. The
+      // render may have got as far as writing files (or some of them); none of them is served.
+      remove_job_outputs(job_folder(job.id()));
+      change_state(job, v1::JOB_STATE_CANCELLED, "cancelled: the server stopped while it was being cancelled");
+      job.mutable_progress()->set_phase("done");
+      write_record(*entry, job, entry->version);
+      ++recovered.cancelled;
     }
     if (!job.spec().client_token().empty()) by_token_[job.spec().client_token()] = job.id();
     jobs_[job.id()] = entry;
   }
-  return requeued;
+  return recovered;
 }
 
 std::optional<v1::Job> JobStore::find_by_token(const std::string& token) const {
@@ -140,13 +150,6 @@ JobSnapshot JobStore::wait_for_change(const std::string& id, uint64_t seen_versi
   const std::shared_ptr<JobEntry> e = entry(id);
   changed_.wait_for(lock, timeout, [&] { return e->version > seen_version; });
   return {e->job, e->version};
-}
-
-v1::Job JobStore::wait_until_final(const std::string& id, std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(mutex_);
-  const std::shared_ptr<JobEntry> e = entry(id);
-  changed_.wait_for(lock, timeout, [&] { return is_final_state(e->job.state()); });
-  return e->job;
 }
 
 v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntry&)>& change,

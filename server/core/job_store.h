@@ -43,8 +43,10 @@ struct JobEntry {
   uint64_t written_version = 0; ///< the version of the record on disk (under file_mutex)
 };
 
+/// SUCCEEDED, FAILED or CANCELLED: nothing changes the job any more (CANCELLING is not final: it still runs).
 bool is_final_state(v1::JobState state);
-const char* job_state_name(v1::JobState state);  ///< "queued", "running", ... (lowercase, for text and metrics)
+/// "queued", "running", "cancelling", ... (lowercase, for text and metrics)
+const char* job_state_name(v1::JobState state);
 /// Sets the state and appends the change, with its reason and the time, to the job's history.
 void change_state(v1::Job& job, v1::JobState state, const std::string& reason);
 
@@ -52,9 +54,14 @@ class JobStore {
  public:
   explicit JobStore(std::filesystem::path jobs_folder);
 
+  struct Recovered {
+    std::vector<std::string> requeued;  ///< oldest first, to be queued again
+    size_t cancelled = 0;               ///< records found CANCELLING, now CANCELLED
+  };
   /// Reads every record. Jobs that were queued or running are set back to queued with the reason "requeued after
-  /// a server restart" (written durably); their ids are returned oldest first, to be queued again.
-  std::vector<std::string> recover();
+  /// a server restart"; jobs that were being cancelled become cancelled ("cancelled: the server stopped while it
+  /// was being cancelled", their partial outputs removed) and are not run again. Both are written durably.
+  Recovered recover();
 
   /// The job a client token names, if any.
   std::optional<v1::Job> find_by_token(const std::string& token) const;
@@ -66,8 +73,6 @@ class JobStore {
   /// Newest first; state UNSPECIFIED: all; limit 0: all.
   std::vector<v1::Job> list(v1::JobState state, size_t limit) const;
   JobSnapshot wait_for_change(const std::string& id, uint64_t seen_version, std::chrono::milliseconds timeout) const;
-  /// Waits until the job is in a final state or `timeout` passes; returns it then.
-  v1::Job wait_until_final(const std::string& id, std::chrono::milliseconds timeout) const;
 
   enum class Durability { memory_only, on_disk };
   /// Calls `change` on the entry under the lock; when it returns true the version is raised, waiters are woken
@@ -78,7 +83,7 @@ class JobStore {
   void stop_all();
 
   std::map<v1::JobState, size_t> count_by_state() const;
-  /// An unfinished (queued or running) job on `scene_id`, if any: its id.
+  /// An unfinished (queued, running or cancelling) job on `scene_id`, if any: its id.
   std::optional<std::string> unfinished_job_on_scene(const std::string& scene_id) const;
   std::filesystem::path job_folder(const std::string& id) const;
 

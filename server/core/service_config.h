@@ -25,6 +25,9 @@ struct ServiceConfig {
   int workers = 1;               ///< jobs rendered at once (the bounded pool)
   int threads_per_job = 0;       ///< threads of a job that asks for 0; 0 here: hardware threads / workers (>= 1)
   int loaded_scene_cache = 4;    ///< scenes kept loaded in memory between jobs (least recently used go first)
+  /// Paths a job traces together (RenderSettings::max_paths_per_wave: about 140 bytes each, so the memory of a
+  /// running job); 0: the renderer's default (2^24, about 2.3 GiB). The image does not depend on it.
+  uint64_t max_paths_per_wave = 0;
   ServiceLimits limits;
 };
 

@@ -17,6 +17,7 @@ using namespace std::chrono_literals;
 /// a cancelled watch gives its server thread back.
 constexpr std::chrono::milliseconds kWatchPollInterval = 200ms;
 
+/// Where a watch ends. CANCELLING is not final: the watch goes on to the CANCELLED that follows it.
 bool is_final(v1::JobState state) {
   return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED || state == v1::JOB_STATE_CANCELLED;
 }

@@ -16,6 +16,7 @@ using Clock = std::chrono::steady_clock;
 /// How long one wait for a change lasts before the stream looks at `stopping` and the keep-alive clock again.
 constexpr std::chrono::milliseconds kWaitSlice{250};
 
+/// Where a stream ends. CANCELLING is not final: the stream goes on to the CANCELLED that follows it.
 bool is_final(v1::JobState state) {
   return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED || state == v1::JOB_STATE_CANCELLED;
 }

@@ -1,5 +1,6 @@
 // POST /v1/jobs (a RenderJob; Idempotency-Key), GET /v1/jobs (?state, ?limit), GET /v1/jobs/{id},
-// DELETE /v1/jobs/{id} (cancel).
+// DELETE /v1/jobs/{id} (cancel: 200 with the job CANCELLED when it was queued, CANCELLING when it was running,
+// unchanged when it was cancelling; 409 once finished).
 #include <algorithm>
 #include <cctype>
 
@@ -21,7 +22,7 @@ v1::JobState parse_state(const std::string& text) {
   if (lower_case && !text.empty() && text != "unspecified" && v1::JobState_Parse(upper, &state)) return state;
   throw ApiError(ErrorCode::invalid_argument,
                  "state: " + quote_request_text(text) +
-                     " is not a job state (queued, running, succeeded, failed, cancelled or JOB_STATE_...)",
+                     " is not a job state (queued, running, cancelling, succeeded, failed, cancelled or JOB_STATE_...)",
                  "state");
 }
 

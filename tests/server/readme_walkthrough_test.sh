@@ -24,7 +24,7 @@ ln -s "$(cd "$shared_dir" && pwd)" "$work/shared"
 
 "$server_exe" --listen 127.0.0.1:0 --grpc-listen 127.0.0.1:0 --data-dir "$work/data" > "$work/server.out" 2>&1 &
 server_pid=$!
-for _ in $(seq 1 300); do
+for _ in $(seq 1 600); do  # up to 60 s: a guard against a server that never listens, not a measure
   grep -q "listening http=" "$work/server.out" && break
   kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.out"; exit 1; }
   sleep 0.1

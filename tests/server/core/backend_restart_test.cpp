@@ -1,12 +1,16 @@
 // Durability: a Backend destroyed mid-render (as a stop, or as a crash leaves the records) and constructed again
-// on the same data folder runs the interrupted job again; finished jobs and their files, scenes and client
-// tokens survive unchanged; leftovers of interrupted writes are removed.
+// on the same data folder runs the interrupted job again; a job that was being cancelled ends cancelled and is
+// not run again; finished jobs and their files, scenes and client tokens survive unchanged; leftovers of
+// interrupted writes are removed. The interrupted jobs are long_job(), which never ends by itself, so each is
+// certainly mid-render when its Backend goes.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "server/core/job_store.h"
+#include "server/core/proto_json.h"
 #include "tests/server/core/backend_fixture.h"
 #include "tests/server/support/test_gltf.h"
 
@@ -15,7 +19,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(BackendRestart, InterruptedJobRunsAgainAndCompletes) {
+v1::Job record_on_disk(const std::string& data_dir, const std::string& id) {
+  v1::Job job;
+  std::string error;
+  EXPECT_TRUE(parse_record_json(read_file_bytes(data_dir + "/jobs/" + id + "/job.json"), &job, &error)) << error;
+  return job;
+}
+
+bool has_change(const v1::Job& job, v1::JobState state, const std::string& reason) {
+  for (const v1::StateChange& change : job.history()) {
+    if (change.state() == state && change.reason() == reason) return true;
+  }
+  return false;
+}
+
+TEST(BackendRestart, InterruptedJobIsRequeuedAndRunsAgain) {
   TemporaryFolder data;
   std::string id;
   {
@@ -23,16 +41,23 @@ TEST(BackendRestart, InterruptedJobRunsAgainAndCompletes) {
     id = backend.submit_job(long_job()).job.id();
     ASSERT_EQ(wait_until_tracing(backend, id).state(), v1::JOB_STATE_RUNNING);
   }  // destroyed mid-render
+  // A stop is not a cancel: the record still says running, as a crash would leave it.
+  const v1::Job left = record_on_disk(data.path(), id);
+  EXPECT_EQ(left.state(), v1::JOB_STATE_RUNNING);
+  EXPECT_EQ(left.attempts(), 1u);
+
   Backend backend(test_config(data.path()));
-  const v1::Job job = wait_until_final(backend, id);
-  ASSERT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED) << job.error();
-  EXPECT_EQ(job.attempts(), 2u);
-  bool requeued = false;
-  for (const v1::StateChange& change : job.history()) {
-    requeued = requeued || (change.state() == v1::JOB_STATE_QUEUED && change.reason() == "requeued after a server restart");
-  }
-  EXPECT_TRUE(requeued);
-  EXPECT_GT(backend.output_file(id, v1::OUTPUT_KIND_EXR).size_bytes, 0u);
+  EXPECT_TRUE(has_change(backend.get_job(id), v1::JOB_STATE_QUEUED, "requeued after a server restart"));
+  const v1::Job again = wait_until(backend, id, [](const v1::Job& job) {
+    return is_final(job.state()) || (job.state() == v1::JOB_STATE_RUNNING && job.attempts() == 2);
+  });
+  ASSERT_EQ(again.state(), v1::JOB_STATE_RUNNING) << again.error();
+  EXPECT_EQ(again.attempts(), 2u);
+  EXPECT_EQ(states_of(again), (std::vector{v1::JOB_STATE_QUEUED, v1::JOB_STATE_RUNNING, v1::JOB_STATE_QUEUED,
+                                           v1::JOB_STATE_RUNNING}));
+  // (That a requeued job runs to its files: QueuedJobsKeepTheirOrderAndRun; this one would take too long.)
+  backend.cancel_job(id);
+  EXPECT_EQ(wait_until_final(backend, id).state(), v1::JOB_STATE_CANCELLED);
 }
 
 TEST(BackendRestart, QueuedJobsKeepTheirOrderAndRun) {
@@ -49,6 +74,9 @@ TEST(BackendRestart, QueuedJobsKeepTheirOrderAndRun) {
   for (size_t i = 1; i < ids.size(); ++i) {
     const v1::Job job = wait_until_final(backend, ids[i]);
     ASSERT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED);
+    EXPECT_TRUE(has_change(job, v1::JOB_STATE_QUEUED, "requeued after a server restart"));
+    EXPECT_EQ(job.attempts(), 1u);
+    EXPECT_GT(backend.output_file(ids[i], v1::OUTPUT_KIND_EXR).size_bytes, 0u);
     ASSERT_GE(job.history_size(), 3);
     EXPECT_EQ(job.history(job.history_size() - 2).state(), v1::JOB_STATE_RUNNING);
     started.push_back(job.history(job.history_size() - 2).at());
@@ -90,19 +118,82 @@ TEST(BackendRestart, FinishedJobsAndTheirFilesAreServedUnchanged) {
   EXPECT_EQ(replay.job.id(), job_id);
 }
 
-TEST(BackendRestart, CancelledAndFailedJobsStayFinished) {
+TEST(BackendRestart, CancelledJobsStayFinished) {
   TemporaryFolder data;
-  std::string cancelled;
+  std::string cancelled, blocker;
   {
     Backend backend(test_config(data.path()));
-    const std::string blocker = backend.submit_job(long_job()).job.id();
-    cancelled = backend.submit_job(tiny_job()).job.id();
-    backend.cancel_job(cancelled);
+    blocker = backend.submit_job(long_job()).job.id();
+    cancelled = backend.submit_job(tiny_job()).job.id();  // behind it on the only worker
+    ASSERT_EQ(backend.cancel_job(cancelled).state(), v1::JOB_STATE_CANCELLED);
+    ASSERT_EQ(wait_until_tracing(backend, blocker).state(), v1::JOB_STATE_RUNNING);
     backend.cancel_job(blocker);
+    ASSERT_EQ(wait_until_final(backend, blocker).state(), v1::JOB_STATE_CANCELLED);
   }
   Backend backend(test_config(data.path()));
   EXPECT_EQ(backend.get_job(cancelled).state(), v1::JOB_STATE_CANCELLED);
   EXPECT_EQ(backend.get_job(cancelled).attempts(), 0u);
+  EXPECT_EQ(backend.get_job(blocker).state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(last_change(backend.get_job(blocker)).reason(), "cancelled by the client");
+  EXPECT_EQ(backend.get_job(blocker).attempts(), 1u);
+}
+
+// What a crash (kill -9) just after CancelJob answered leaves: the record says CANCELLING, the render's partial
+// files may be there. The next start honours the request instead of running the job again.
+TEST(BackendRestart, CancellingRecordOnDiskEndsCancelledAndIsNotRunAgain) {
+  TemporaryFolder data;
+  std::string id;
+  {
+    Backend backend(test_config(data.path()));
+    id = backend.submit_job(long_job()).job.id();
+    ASSERT_EQ(wait_until_tracing(backend, id).state(), v1::JOB_STATE_RUNNING);
+  }  // left running on disk
+  v1::Job record = record_on_disk(data.path(), id);
+  ASSERT_EQ(record.state(), v1::JOB_STATE_RUNNING);
+  change_state(record, v1::JOB_STATE_CANCELLING, "cancel requested by the client");
+  const fs::path folder = fs::path(data.path()) / "jobs" / id;
+  { std::ofstream(folder / "job.json") << record_json(record); }
+  { std::ofstream(folder / "image.exr") << "a partial image"; }
+  { std::ofstream(folder / "stats.json") << "{}"; }
+
+  Backend backend(test_config(data.path()));
+  const v1::Job job = backend.get_job(id);
+  EXPECT_EQ(job.state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(states_of(job), (std::vector{v1::JOB_STATE_QUEUED, v1::JOB_STATE_RUNNING, v1::JOB_STATE_CANCELLING,
+                                         v1::JOB_STATE_CANCELLED}));
+  EXPECT_EQ(last_change(job).reason(), "cancelled: the server stopped while it was being cancelled");
+  EXPECT_EQ(job.progress().phase(), "done");
+  EXPECT_EQ(job.attempts(), 1u);
+  EXPECT_FALSE(fs::exists(folder / "image.exr"));
+  EXPECT_FALSE(fs::exists(folder / "stats.json"));
+  EXPECT_EQ(record_on_disk(data.path(), id).SerializeAsString(), job.SerializeAsString());  // written at start
+  EXPECT_EQ(api_error_of([&] { backend.output_file(id, v1::OUTPUT_KIND_EXR); }).code(), ErrorCode::not_ready);
+  EXPECT_EQ(api_error_of([&] { backend.cancel_job(id); }).code(), ErrorCode::conflict);
+  EXPECT_EQ(metric_value(backend.metrics_text(), "dacrt_jobs_finished_total{state=\"cancelled\"}"), 1.0);
+  // Not queued: the only worker takes the next job at once, and the cancelled one is as it was.
+  EXPECT_EQ(wait_until_final(backend, backend.submit_job(tiny_job()).job.id()).state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(backend.get_job(id).SerializeAsString(), job.SerializeAsString());
+}
+
+// A stop (SIGTERM) while the job is CANCELLING: its worker still ends it as cancelled, and the next start keeps
+// it so.
+TEST(BackendRestart, StopWhileCancellingEndsCancelledAndIsNotRunAgain) {
+  TemporaryFolder data;
+  std::string id;
+  {
+    Backend backend(test_config(data.path()));
+    id = backend.submit_job(long_job()).job.id();
+    ASSERT_EQ(wait_until_tracing(backend, id).state(), v1::JOB_STATE_RUNNING);
+    ASSERT_EQ(backend.cancel_job(id).state(), v1::JOB_STATE_CANCELLING);
+  }  // destroyed at once, whether or not the worker has got to the request yet
+  EXPECT_EQ(record_on_disk(data.path(), id).state(), v1::JOB_STATE_CANCELLED);
+  Backend backend(test_config(data.path()));
+  const v1::Job job = backend.get_job(id);
+  EXPECT_EQ(job.state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(job.attempts(), 1u);
+  EXPECT_FALSE(has_change(job, v1::JOB_STATE_QUEUED, "requeued after a server restart"));
+  EXPECT_EQ(wait_until_final(backend, backend.submit_job(tiny_job()).job.id()).state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(backend.get_job(id).SerializeAsString(), job.SerializeAsString());
 }
 
 TEST(BackendRestart, LeftoversOfInterruptedWritesAreRemoved) {
@@ -133,7 +224,7 @@ TEST(BackendRestart, RecordIsOnDiskWhenSubmitReturns) {
   TemporaryFolder data;
   Backend backend(test_config(data.path()));
   const std::string blocker = backend.submit_job(long_job()).job.id();
-  const std::string id = backend.submit_job(tiny_job()).job.id();
+  const std::string id = backend.submit_job(tiny_job()).job.id();  // stays queued behind the blocker
   const std::string record = read_file_bytes(data.path() + "/jobs/" + id + "/job.json");
   EXPECT_NE(record.find(id), std::string::npos);
   EXPECT_NE(record.find("JOB_STATE_QUEUED"), std::string::npos);

@@ -61,6 +61,8 @@ TEST(BackendService, MetricsCountJobsRaysAndRequests) {
   has("dacrt_jobs{state=\"succeeded\"} 1");
   has("dacrt_jobs{state=\"queued\"} 0");
   has("dacrt_jobs{state=\"running\"} 0");
+  has("dacrt_jobs{state=\"cancelling\"} 0");
+  has("dacrt_jobs_finished_total{state=\"cancelled\"} 0");
   has("dacrt_jobs_submitted_total 1");
   has("dacrt_jobs_finished_total{state=\"succeeded\"} 1");
   has("dacrt_rays_traced_total{method=\"ours\"} " + std::to_string(job.statistics().rays()));

@@ -1,5 +1,7 @@
 // SubmitJob, GetJob, ListJobs, WatchJob and CancelJob against the real dacrt-server: defaults filled in, jobs
-// listed newest first, a watch that follows a render to its end, and a cancel that stops a long one.
+// listed newest first, a watch that follows a render to its end, and a cancel that stops a long one. A job that
+// must still be queued or running when a test acts waits behind, or is, long_job(), which never ends by itself;
+// tests wait on watch updates, never on the clock.
 #include <algorithm>
 #include <set>
 #include <thread>
@@ -16,6 +18,10 @@ class GrpcJobs : public SharedServerTest<GrpcJobs> {
   static std::vector<std::string> server_args() { return {"--workers", "1"}; }
 };
 
+/// The deadline of a watch that follows a long_job(): a guard against a hang (a render's first wave of 2^24 paths
+/// takes seconds to set up on a loaded machine), not a measure.
+constexpr int kWatchGuardSeconds = 300;
+
 v1::Job submit(Stub& stub, const v1::RenderJob& spec, grpc::ClientContext* context = nullptr) {
   v1::SubmitJobRequest request;
   *request.mutable_job() = spec;
@@ -27,12 +33,35 @@ v1::Job submit(Stub& stub, const v1::RenderJob& spec, grpc::ClientContext* conte
 
 /// WatchJob to its end: every update into *seen, the final status returned.
 grpc::Status watch_to_end(Stub& stub, const std::string& job_id, std::vector<v1::Job>* seen) {
-  auto context = call_context();
+  auto context = call_context({}, kWatchGuardSeconds);
   v1::WatchJobRequest request;
   request.set_id(job_id);
   auto reader = stub.WatchJob(context.get(), request);
   for (v1::Job update; reader->Read(&update);) seen->push_back(update);
   return reader->Finish();
+}
+
+/// A watch of `job_id` whose context lives as long as it does.
+struct Watch {
+  Watch(Stub& stub, const std::string& job_id) : context(call_context({}, kWatchGuardSeconds)) {
+    v1::WatchJobRequest request;
+    request.set_id(job_id);
+    reader = stub.WatchJob(context.get(), request);
+  }
+  std::unique_ptr<grpc::ClientContext> context;
+  std::unique_ptr<grpc::ClientReader<v1::Job>> reader;
+};
+
+v1::Job cancel(Stub& stub, const std::string& job_id, grpc::Status* status) {
+  v1::CancelJobRequest request;
+  request.set_id(job_id);
+  v1::Job job;
+  *status = stub.CancelJob(call_context().get(), request, &job);
+  return job;
+}
+
+bool is_rendering(const v1::Job& job) {
+  return job.state() == v1::JOB_STATE_RUNNING && (job.progress().phase() == "trace" || job.progress().phase() == "shade");
 }
 
 bool is_job_id(const std::string& id) {
@@ -112,31 +141,37 @@ TEST_F(GrpcJobs, ListJobsIsNewestFirstAndHonoursStateAndLimit) {
   for (const v1::Job& job : finished.jobs()) EXPECT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED) << job.id();
 }
 
-TEST_F(GrpcJobs, WatchJobFollowsProgressUpAndEndsWhenTheJobSucceeds) {
+TEST_F(GrpcJobs, WatchJobFollowsAQueuedJobUpToItsSuccessAndEnds) {
+  // The watched job waits behind one that never ends by itself, so the watch certainly starts in the queue.
+  const v1::Job blocker = submit(stub(), long_job());
   v1::RenderJob spec = tiny_job();
-  spec.set_width(192);
-  spec.set_height(192);
-  spec.set_spp(16);
+  spec.set_width(96);
+  spec.set_height(96);
+  spec.set_spp(4);
   const v1::Job job = submit(stub(), spec);
-  std::vector<v1::Job> seen;
-  const grpc::Status status = watch_to_end(stub(), job.id(), &seen);
+  Watch watch(stub(), job.id());
+  v1::Job first;
+  ASSERT_TRUE(watch.reader->Read(&first));
+  std::vector<v1::Job> seen = {first};
+  EXPECT_EQ(seen.front().state(), v1::JOB_STATE_QUEUED);
+  EXPECT_EQ(seen.front().progress().fraction(), 0.0);
+  grpc::Status status;
+  cancel(stub(), blocker.id(), &status);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  for (v1::Job update; watch.reader->Read(&update);) seen.push_back(update);
+  status = watch.reader->Finish();
   ASSERT_TRUE(status.ok()) << status.error_message();
 
-  ASSERT_GE(seen.size(), 3u);
+  ASSERT_GE(seen.size(), 2u);
   for (const v1::Job& update : seen) EXPECT_EQ(update.id(), job.id());
   EXPECT_EQ(seen.back().state(), v1::JOB_STATE_SUCCEEDED);
   EXPECT_EQ(seen.back().progress().fraction(), 1.0);
-  EXPECT_LT(seen.front().progress().fraction(), seen.back().progress().fraction());
-  bool saw_rendering = false;
-  for (size_t i = 0; i < seen.size(); ++i) {
-    const v1::JobProgress& progress = seen[i].progress();
-    saw_rendering |= progress.phase() == "trace" || progress.phase() == "shade";
-    if (i == 0) continue;
+  EXPECT_EQ(seen.back().progress().phase(), "done");
+  for (size_t i = 1; i < seen.size(); ++i) {
     // Every message is news (a state or progress change), and a single run never goes back.
     EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
-    EXPECT_GE(progress.fraction(), seen[i - 1].progress().fraction()) << "update " << i;
+    EXPECT_GE(seen[i].progress().fraction(), seen[i - 1].progress().fraction()) << "update " << i;
   }
-  EXPECT_TRUE(saw_rendering);
   // Only the last update is final: the stream ended right after it.
   for (size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(is_final(seen[i].state())) << "update " << i;
 }
@@ -152,37 +187,52 @@ TEST_F(GrpcJobs, WatchOfAFinishedJobSendsItOnceAndEnds) {
 
 TEST_F(GrpcJobs, CancelStopsARunningJobAndACancelledJobHasNoImage) {
   const v1::Job job = submit(stub(), long_job());
-  // Wait until it renders: cancelling a running job is the case that needs the render to stop.
-  auto context = call_context();
-  v1::WatchJobRequest watch;
-  watch.set_id(job.id());
-  auto reader = stub().WatchJob(context.get(), watch);
-  v1::Job update;
+  // Wait until it renders: cancelling a running job is the case that needs the render to stop. It renders on
+  // until cancelled, so the watch shows its progress whenever this thread gets to look.
+  Watch watch(stub(), job.id());
+  std::vector<v1::Job> seen;
   bool rendering = false;
-  while (!rendering && reader->Read(&update))
-    rendering = update.state() == v1::JOB_STATE_RUNNING && update.progress().fraction() > 0;
-  ASSERT_TRUE(rendering) << "the watch ended in state " << v1::JobState_Name(update.state());
+  const v1::Job running = read_until(*watch.reader, is_rendering, &rendering, &seen);
+  ASSERT_TRUE(rendering) << "the watch ended in state " << v1::JobState_Name(running.state());
+  EXPECT_GT(running.progress().fraction(), 0.0);
+  EXPECT_LT(running.progress().fraction(), 1.0);
 
-  v1::CancelJobRequest request;
-  request.set_id(job.id());
-  v1::Job cancelled;
-  const grpc::Status status = stub().CancelJob(call_context().get(), request, &cancelled);
+  // The answer comes at once, with the request recorded; the render stops after it.
+  grpc::Status status;
+  const v1::Job answer = cancel(stub(), job.id(), &status);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
-  ASSERT_FALSE(cancelled.history().empty());
-  EXPECT_EQ(cancelled.history().rbegin()->state(), v1::JOB_STATE_CANCELLED);
-
-  // The watch sees the cancellation as its last update and ends.
-  v1::Job last = update;
-  while (reader->Read(&update)) last = update;
-  EXPECT_TRUE(reader->Finish().ok());
-  EXPECT_EQ(last.state(), v1::JOB_STATE_CANCELLED);
-
+  EXPECT_EQ(answer.state(), v1::JOB_STATE_CANCELLING);
+  ASSERT_FALSE(answer.history().empty());
+  EXPECT_EQ(answer.history().rbegin()->state(), v1::JOB_STATE_CANCELLING);
+  EXPECT_EQ(answer.history().rbegin()->reason(), "cancel requested by the client");
+  // Not final: the outputs are refused as for a running job (the worker may have finished it by now; then too).
   std::string bytes;
   EXPECT_EQ(read_output(stub(), job.id(), v1::OUTPUT_KIND_EXR, &bytes).error_code(),
             grpc::StatusCode::FAILED_PRECONDITION);
-  v1::Job again;
-  EXPECT_EQ(stub().CancelJob(call_context().get(), request, &again).error_code(), grpc::StatusCode::ALREADY_EXISTS);
+
+  // The watch goes on past CANCELLING and ends with CANCELLED as its last update.
+  for (v1::Job update; watch.reader->Read(&update);) seen.push_back(update);
+  status = watch.reader->Finish();
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  const v1::Job& last = seen.back();
+  EXPECT_EQ(last.state(), v1::JOB_STATE_CANCELLED);
+  ASSERT_GE(last.history_size(), 2);
+  EXPECT_EQ(last.history(last.history_size() - 2).state(), v1::JOB_STATE_CANCELLING);
+  EXPECT_EQ(last.history(last.history_size() - 1).reason(), "cancelled by the client");
+  for (size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
+    EXPECT_GE(seen[i].progress().fraction(), seen[i - 1].progress().fraction()) << "update " << i;
+    // Once cancelling, never running again.
+    if (seen[i - 1].state() == v1::JOB_STATE_CANCELLING) {
+      EXPECT_NE(seen[i].state(), v1::JOB_STATE_RUNNING) << "update " << i;
+    }
+  }
+  for (size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(is_final(seen[i].state())) << "update " << i;
+
+  EXPECT_EQ(read_output(stub(), job.id(), v1::OUTPUT_KIND_EXR, &bytes).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+  cancel(stub(), job.id(), &status);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::ALREADY_EXISTS);
 
   // The worker is free again: the next job runs to its end.
   EXPECT_EQ(wait_for_final_state(stub(), submit(stub(), tiny_job()).id()).state(), v1::JOB_STATE_SUCCEEDED);
@@ -190,32 +240,37 @@ TEST_F(GrpcJobs, CancelStopsARunningJobAndACancelledJobHasNoImage) {
 
 TEST_F(GrpcJobs, WatchOfAQueuedJobIsQuietUntilItChangesAndCancelEndsIt) {
   const v1::Job running = submit(stub(), long_job());
-  const v1::Job queued = submit(stub(), tiny_job());  // behind the long one on the only worker
-  auto context = call_context();
-  v1::WatchJobRequest watch;
-  watch.set_id(queued.id());
-  auto reader = stub().WatchJob(context.get(), watch);
+  const v1::Job queued = submit(stub(), tiny_job());  // behind the long one on the only worker, for good
+  Watch watch(stub(), queued.id());
   v1::Job update;
-  ASSERT_TRUE(reader->Read(&update));
+  ASSERT_TRUE(watch.reader->Read(&update));
   EXPECT_EQ(update.state(), v1::JOB_STATE_QUEUED);
-  // Several of the server's wait intervals pass without a change: nothing may be sent for them.
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Meanwhile the job ahead starts rendering (seconds for its first wave): the queued job does not change, so
+  // its watch, which looks again every 200 ms, must send nothing all that time.
+  Watch ahead(stub(), running.id());
+  bool rendering = false;
+  read_until(*ahead.reader, is_rendering, &rendering);
+  ASSERT_TRUE(rendering);
 
-  v1::CancelJobRequest request;
-  request.set_id(queued.id());
-  v1::Job cancelled;
-  ASSERT_TRUE(stub().CancelJob(call_context().get(), request, &cancelled).ok());
+  grpc::Status status;
+  const v1::Job cancelled = cancel(stub(), queued.id(), &status);
+  ASSERT_TRUE(status.ok()) << status.error_message();
   EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(cancelled.history().rbegin()->reason(), "cancelled by the client while queued");
   EXPECT_EQ(cancelled.attempts(), 0u);
   std::vector<v1::Job> seen = {update};
-  while (reader->Read(&update)) seen.push_back(update);
-  EXPECT_TRUE(reader->Finish().ok());
-  EXPECT_EQ(seen.back().state(), v1::JOB_STATE_CANCELLED);
-  for (size_t i = 1; i < seen.size(); ++i)
-    EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
-  request.set_id(running.id());
-  ASSERT_TRUE(stub().CancelJob(call_context().get(), request, &cancelled).ok());
-  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+  while (watch.reader->Read(&update)) seen.push_back(update);
+  EXPECT_TRUE(watch.reader->Finish().ok());
+  // Exactly the job as it was, then its one change.
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[1].state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(seen[1].SerializeAsString(), cancelled.SerializeAsString());
+
+  EXPECT_EQ(cancel(stub(), running.id(), &status).state(), v1::JOB_STATE_CANCELLING);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ahead.context->TryCancel();
+  ahead.reader->Finish();
+  EXPECT_EQ(wait_for_final_state(stub(), running.id()).state(), v1::JOB_STATE_CANCELLED);
 }
 
 TEST_F(GrpcJobs, SameClientTokenOrIdempotencyKeyReturnsTheSameJob) {

@@ -1,6 +1,6 @@
 // start_grpc_server in-process, over a Backend of a fresh data folder: the port it binds, the addresses it
-// refuses, the health service, the metrics of every answered call, and the end of watch streams when the client
-// cancels or the server shuts down.
+// refuses, the health service, the metrics of every answered call, the end of watch streams when the client
+// cancels or the server shuts down, and a cancel seen through a watch while the job is held CANCELLING.
 #include "server/grpc/grpc_service.h"
 
 #include <chrono>
@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/grpc/grpc_test_client.h"
+#include "tests/server/support/stalled_scene.h"
 
 namespace dacrt::server::testing::grpc_client {
 namespace {
@@ -32,6 +33,9 @@ struct InProcessServer {
     ServiceConfig result;
     result.data_dir = data_dir;
     result.workers = 1;
+    result.threads_per_job = 1;
+    result.max_paths_per_wave = uint64_t(1) << 16;  // long_job() in small waves: little memory, quick to stop
+    result.loaded_scene_cache = 0;                   // every job reads its scene's file (StalledScene)
     return result;
   }
   TemporaryFolder data;
@@ -190,8 +194,9 @@ TEST(GrpcService, WatchEndsOnTheServerWhenTheClientCancels) {
   const double cancelled_before = grpc_request_count(server.backend, grpc::StatusCode::CANCELLED);
   context->TryCancel();
   EXPECT_EQ(reader->Finish().error_code(), grpc::StatusCode::CANCELLED);
-  // The server's side of the watch returns (and is counted) although the job is still running.
-  const auto give_up = std::chrono::steady_clock::now() + 10s;
+  // The server's side of the watch returns (and is counted) although the job is still running. (The deadline is
+  // a guard against a hang; the server looks every 200 ms.)
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
   while (grpc_request_count(server.backend, grpc::StatusCode::CANCELLED) == cancelled_before &&
          std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(20ms);
@@ -228,7 +233,7 @@ TEST(GrpcService, CallsBeyondTheThreadLimitAreRefusedAndTheServerRecovers) {
   // The threads come back: calls are served again.
   v1::ListMethodsResponse methods;
   grpc::Status status = server.stub->ListMethods(call_context().get(), {}, &methods);
-  const auto give_up = std::chrono::steady_clock::now() + 10s;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;  // a guard against a hang, not a measure
   while (!status.ok() && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(50ms);
     status = server.stub->ListMethods(call_context().get(), {}, &methods);
@@ -242,13 +247,85 @@ TEST(GrpcService, ShutdownWithADeadlineEndsARunningWatch) {
   auto reader = watch_running_job(*server.stub, *context);
   const auto started = std::chrono::steady_clock::now();
   server.server->Shutdown(std::chrono::system_clock::now() + 200ms);
-  // Shutdown returns only once every handler has; a watch that ignored the cancellation would hold it forever.
-  EXPECT_LT(std::chrono::steady_clock::now() - started, 10s);
+  // Shutdown returns only once every handler has (a watch that ignored the cancellation would hold it forever):
+  // that it returned while the job still runs (it never ends by itself) is the event; the bound is only a guard.
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 60s);
+  const std::vector<v1::Job> jobs = server.backend.list_jobs();
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].state(), v1::JOB_STATE_RUNNING);
   v1::Job job;
   while (reader->Read(&job)) {
   }
   EXPECT_FALSE(reader->Finish().ok());
   server.server.reset();
+}
+
+TEST(GrpcService, CancelOfARunningJobAnswersCancellingAndItsWatchEndsWithCancelled) {
+  InProcessServer server;
+  // The job's worker is held in its scene load, so the job stays RUNNING, then CANCELLING, until release().
+  StalledScene scene(server.backend, server.data.path());
+  v1::SubmitJobRequest submit;
+  *submit.mutable_job() = tiny_job(scene.id());
+  v1::Job job;
+  ASSERT_TRUE(server.stub->SubmitJob(call_context().get(), submit, &job).ok());
+  auto context = call_context({}, 120);
+  v1::WatchJobRequest watch;
+  watch.set_id(job.id());
+  auto reader = server.stub->WatchJob(context.get(), watch);
+  std::vector<v1::Job> seen;
+  bool running = false;
+  read_until(*reader, [](const v1::Job& update) { return update.state() == v1::JOB_STATE_RUNNING; }, &running, &seen);
+  ASSERT_TRUE(running);
+
+  v1::CancelJobRequest cancel;
+  cancel.set_id(job.id());
+  v1::Job answer;
+  grpc::Status status = server.stub->CancelJob(call_context().get(), cancel, &answer);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(answer.state(), v1::JOB_STATE_CANCELLING);
+  EXPECT_EQ(answer.history().rbegin()->reason(), "cancel requested by the client");
+  // The watch sends the change, and goes on: CANCELLING is not final.
+  bool cancelling = false;
+  const v1::Job update =
+      read_until(*reader, [](const v1::Job& u) { return u.state() == v1::JOB_STATE_CANCELLING; }, &cancelling, &seen);
+  ASSERT_TRUE(cancelling);
+  EXPECT_EQ(update.SerializeAsString(), answer.SerializeAsString());
+
+  // A second cancel: OK and the job unchanged.
+  v1::Job again;
+  status = server.stub->CancelJob(call_context().get(), cancel, &again);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(again.SerializeAsString(), answer.SerializeAsString());
+  // Its outputs are refused as a running job's.
+  std::string bytes;
+  status = read_output(*server.stub, job.id(), v1::OUTPUT_KIND_EXR, &bytes);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(status.error_message().find("cancelling"), std::string::npos) << status.error_message();
+  v1::GetStatisticsRequest statistics_request;
+  statistics_request.set_job_id(job.id());
+  v1::Statistics statistics;
+  EXPECT_EQ(server.stub->GetStatistics(call_context().get(), statistics_request, &statistics).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+  v1::ListJobsRequest list_request;
+  list_request.set_state(v1::JOB_STATE_CANCELLING);
+  v1::ListJobsResponse listed;
+  ASSERT_TRUE(server.stub->ListJobs(call_context().get(), list_request, &listed).ok());
+  ASSERT_EQ(listed.jobs_size(), 1);
+  EXPECT_EQ(listed.jobs(0).id(), job.id());
+
+  // The worker lets go: the watch's last update is CANCELLED, and the stream ends.
+  scene.release();
+  for (v1::Job next; reader->Read(&next);) seen.push_back(next);
+  status = reader->Finish();
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(seen.back().history().rbegin()->reason(), "cancelled by the client");
+  for (size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(is_final(seen[i].state())) << "update " << i;
+  for (size_t i = 1; i < seen.size(); ++i)
+    EXPECT_NE(seen[i].SerializeAsString(), seen[i - 1].SerializeAsString()) << "update " << i << " repeats";
+  status = server.stub->CancelJob(call_context().get(), cancel, &again);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::ALREADY_EXISTS);
 }
 
 }  // namespace

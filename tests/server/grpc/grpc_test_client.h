@@ -68,19 +68,37 @@ inline grpc::Status upload_scene(Stub& stub, grpc::ClientContext& context, const
   return writer->Finish();
 }
 
-/// A job that renders for seconds on any machine (512x512, 64 spp): long enough to watch it run and to cancel
-/// it while it does.
+/// A job that never ends by itself within a test, on any machine: 2^28 paths (the most a job may have) of up to
+/// 32 bounces, which is minutes even on many fast cores. Tests that need a job still running (or one still queued
+/// behind it) when they act use it, and cancel it or stop the server.
 inline v1::RenderJob long_job() {
   v1::RenderJob job = tiny_job();
-  job.set_width(512);
-  job.set_height(512);
-  job.set_spp(64);
+  job.set_width(128);
+  job.set_height(128);
+  job.set_spp(16384);
+  job.set_bounces(32);
   return job;
 }
 
-/// GetJob until the job reaches a final state or `timeout` passes (then the last state seen).
+/// Reads a watch until `done(update)` holds or the stream ends; returns the last update read (and whether `done`
+/// held through *reached).
+template <typename Done>
+v1::Job read_until(grpc::ClientReader<v1::Job>& reader, Done&& done, bool* reached = nullptr,
+                   std::vector<v1::Job>* seen = nullptr) {
+  v1::Job update;
+  bool found = false;
+  while (!found && reader.Read(&update)) {
+    if (seen) seen->push_back(update);
+    found = done(update);
+  }
+  if (reached) *reached = found;
+  return update;
+}
+
+/// GetJob until the job reaches a final state or `timeout` passes (then the last state seen; a guard against a
+/// hang, not a measure).
 inline v1::Job wait_for_final_state(Stub& stub, const std::string& job_id, const std::string& token = {},
-                                    std::chrono::seconds timeout = std::chrono::seconds(60)) {
+                                    std::chrono::seconds timeout = std::chrono::seconds(120)) {
   const auto give_up = std::chrono::steady_clock::now() + timeout;
   v1::Job job;
   while (std::chrono::steady_clock::now() < give_up) {

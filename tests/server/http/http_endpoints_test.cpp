@@ -220,22 +220,35 @@ TEST_F(HttpEndpoints, IdempotencyKeyReturnsTheSameJob) {
   wait_until_final(http, first.json()["id"]);
 }
 
-TEST_F(HttpEndpoints, RunningJobIsCancelledAndItsFilesAreNotReady) {
+TEST_F(HttpEndpoints, RunningJobIsCancellingAtOnceThenCancelledAndItsFilesAreNotReady) {
   HttpTestClient http = client();
-  // Long enough on any machine to still run when the cancel arrives.
-  const Json job = submit_job(http, {{"sceneId", "cornell"}, {"width", 512}, {"height", 512}, {"spp", 512}});
+  const Json job = submit_job(http, long_job());  // never ends by itself
   ASSERT_TRUE(job.is_object());
   const std::string id = job["id"];
   EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/image.exr"), 409, "not_ready"));
   EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/stats.json"), 409, "not_ready"));
-  const auto before = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_until_started(http, id)["state"], "JOB_STATE_RUNNING");
+
+  // The answer does not wait for the render: 200 with the request recorded.
   const HttpReply cancelled = http.del("/v1/jobs/" + id);
   ASSERT_EQ(cancelled.status, 200) << cancelled;
-  EXPECT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLED");
-  EXPECT_LT(std::chrono::steady_clock::now() - before, std::chrono::seconds(3));  // "stops within a second" + slack
-  EXPECT_EQ(http.get("/v1/jobs/" + id).json()["state"], "JOB_STATE_CANCELLED");
-  EXPECT_TRUE(is_error(http.del("/v1/jobs/" + id), 409, "conflict"));
+  const Json answer = cancelled.json();
+  EXPECT_EQ(answer["state"], "JOB_STATE_CANCELLING");
+  ASSERT_FALSE(answer["history"].empty());
+  EXPECT_EQ(answer["history"].back()["state"], "JOB_STATE_CANCELLING");
+  EXPECT_EQ(answer["history"].back()["reason"], "cancel requested by the client");
+  // Cancelling or (by now perhaps) cancelled: never served.
   EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/preview.png"), 409, "not_ready"));
+
+  const Json done = wait_until_final(http, id);
+  ASSERT_EQ(done["state"], "JOB_STATE_CANCELLED") << done.dump();
+  EXPECT_EQ(done["history"].back()["reason"], "cancelled by the client");
+  std::vector<std::string> states;
+  for (const Json& change : done["history"]) states.push_back(change["state"]);
+  EXPECT_EQ(states, (std::vector<std::string>{"JOB_STATE_QUEUED", "JOB_STATE_RUNNING", "JOB_STATE_CANCELLING",
+                                              "JOB_STATE_CANCELLED"}));
+  EXPECT_TRUE(is_error(http.del("/v1/jobs/" + id), 409, "conflict"));
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/image.exr"), 409, "not_ready"));
 }
 
 TEST_F(HttpEndpoints, JobListFiltersByStateAndLimitNewestFirst) {
@@ -251,7 +264,8 @@ TEST_F(HttpEndpoints, JobListFiltersByStateAndLimitNewestFirst) {
   EXPECT_EQ(newest[1]["id"], a["id"]);
 
   const Json all = http.get("/v1/jobs").json()["jobs"];
-  for (const std::string state : {"succeeded", "JOB_STATE_SUCCEEDED", "cancelled", "running"}) {
+  for (const std::string state :
+       {"succeeded", "JOB_STATE_SUCCEEDED", "cancelled", "running", "cancelling", "JOB_STATE_CANCELLING"}) {
     const HttpReply filtered = http.get("/v1/jobs?state=" + state);
     ASSERT_EQ(filtered.status, 200) << filtered;
     const std::string full = state.starts_with("JOB_") ? state : "JOB_STATE_" + [&] {

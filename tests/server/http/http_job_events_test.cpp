@@ -1,5 +1,7 @@
 // GET /v1/jobs/{id}/events: server-sent events that follow a job from the queue to its end, with progress that
-// moves and never goes back, and that end after the final state.
+// moves and never goes back, and that end after the final state (CANCELLING is not one: the stream goes on to
+// CANCELLED). A job that must still be queued or running when a test acts waits behind, or is, long_job(), which
+// never ends by itself; the tests act on the events they receive, never after a time.
 #include <set>
 #include <thread>
 
@@ -57,56 +59,96 @@ class HttpJobEvents : public ::testing::Test {
   std::unique_ptr<ServerProcess> server_;
 };
 
+std::vector<Json> jobs_of(const std::vector<ServerSentEvent>& events) {
+  std::vector<Json> jobs;
+  for (const ServerSentEvent& event : events) jobs.push_back(Json::parse(event.data, nullptr, false));
+  return jobs;
+}
+
 TEST_F(HttpJobEvents, FollowAQueuedJobThroughItsProgressToSuccess) {
   HttpTestClient http(server_->http_port());
-  // With one worker, the watched job waits behind the first one: its stream must start in the queue.
-  const Json ahead = submit_job(http, {{"sceneId", "cornell"}, {"width", 64}, {"height", 64}, {"spp", 64}});
+  // With one worker, the watched job waits behind one that never ends by itself: its stream starts in the queue.
+  const Json ahead = submit_job(http, long_job());
   const Json watched =
       submit_job(http, {{"sceneId", "cornell"}, {"width", 64}, {"height", 64}, {"spp", 32}, {"bounces", 4}});
   ASSERT_TRUE(ahead.is_object() && watched.is_object());
   const std::string id = watched["id"];
 
   std::string stream;
+  HttpReply cancelled_ahead;
   const HttpReply reply = http.get_streaming("/v1/jobs/" + id + "/events", [&](const char* data, size_t length) {
+    // The first event is written once the stream is set up; then the job ahead goes, and the watched one runs.
+    if (stream.empty()) cancelled_ahead = HttpTestClient(server_->http_port()).del("/v1/jobs/" + ahead["id"].get<std::string>());
     stream.append(data, length);
     return true;
   });
   // Get returns only when the server ends the stream, which it does after the final state.
   ASSERT_EQ(reply.status, 200) << reply;
+  EXPECT_EQ(cancelled_ahead.status, 200) << cancelled_ahead;
   EXPECT_EQ(reply.header("Content-Type"), "text/event-stream");
   const std::vector<ServerSentEvent> events = parse_events(stream);
-  ASSERT_GE(events.size(), 3u) << stream.substr(0, 2000);
+  ASSERT_GE(events.size(), 2u) << stream.substr(0, 2000);
 
-  std::vector<Json> jobs;
-  for (const ServerSentEvent& event : events) {
-    EXPECT_EQ(event.event, "job");
-    jobs.push_back(Json::parse(event.data, nullptr, false));
-    ASSERT_TRUE(jobs.back().is_object()) << event.data;
-    EXPECT_EQ(jobs.back()["id"], id);
+  const std::vector<Json> jobs = jobs_of(events);
+  for (size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].event, "job");
+    ASSERT_TRUE(jobs[i].is_object()) << events[i].data;
+    EXPECT_EQ(jobs[i]["id"], id);
   }
   EXPECT_EQ(jobs.front()["state"], "JOB_STATE_QUEUED");
+  EXPECT_EQ(jobs.front()["progress"]["phase"], "queued");
   EXPECT_EQ(jobs.back()["state"], "JOB_STATE_SUCCEEDED");
   EXPECT_EQ(jobs.back()["progress"]["fraction"], 1.0);
-  // Progress moves: some event between the first and the last shows a fraction strictly inside (0, 1), and
-  // within the run fractions never go back. Event ids (job versions) increase.
-  bool saw_partial = false;
+  EXPECT_EQ(jobs.back()["progress"]["phase"], "done");
+  // Within the run fractions never go back, event ids (job versions) increase, and only the last is final.
   double last_fraction = 0;
   long long last_version = -1;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const double fraction = jobs[i]["progress"]["fraction"];
-    if (fraction > 0 && fraction < 1) saw_partial = true;
     EXPECT_GE(fraction, last_fraction) << "event " << i;
     last_fraction = fraction;
     const long long version = std::stoll(events[i].id);
     EXPECT_GT(version, last_version) << "event " << i;
     last_version = version;
+    if (i + 1 < jobs.size()) {
+      EXPECT_FALSE(is_final_state(jobs[i]["state"])) << "event " << i;
+    }
   }
+  EXPECT_EQ(wait_until_final(http, ahead["id"])["state"], "JOB_STATE_CANCELLED");
+}
+
+TEST_F(HttpJobEvents, ProgressOfARunningJobMovesAndNeverGoesBack) {
+  HttpTestClient http(server_->http_port());
+  const Json job = submit_job(http, long_job());  // renders on until cancelled: its progress is there to be seen
+  ASSERT_TRUE(job.is_object());
+  const std::string id = job["id"];
+  std::string stream;
+  std::set<std::string> running_phases;
+  bool saw_partial = false;
+  const HttpReply reply = http.get_streaming("/v1/jobs/" + id + "/events", [&](const char* data, size_t n) {
+    stream.append(data, n);
+    running_phases.clear();
+    for (const Json& update : jobs_of(parse_events(stream))) {
+      if (update.value("state", "") != "JOB_STATE_RUNNING") continue;
+      running_phases.insert(update["progress"]["phase"].get<std::string>());
+      const double fraction = update["progress"].value("fraction", 0.0);
+      saw_partial |= fraction > 0 && fraction < 1;
+    }
+    return !(saw_partial && running_phases.size() >= 3);  // enough seen: close the stream
+  });
   EXPECT_TRUE(saw_partial) << stream.substr(0, 3000);
-  std::set<std::string> phases;
-  for (const Json& job : jobs) phases.insert(job["progress"]["phase"]);
-  EXPECT_TRUE(phases.count("queued") && phases.count("done")) << stream.substr(0, 3000);
-  EXPECT_GE(phases.size(), 3u);  // and something in between (load, build, trace, shade, write)
-  wait_until_final(http, ahead["id"]);
+  EXPECT_GE(running_phases.size(), 3u) << stream.substr(0, 3000);  // load, build, trace, shade, ...
+  for (const std::string& phase : running_phases) {
+    EXPECT_TRUE(phase == "load" || phase == "build" || phase == "trace" || phase == "shade") << phase;
+  }
+  double last_fraction = 0;
+  for (const Json& update : jobs_of(parse_events(stream))) {
+    const double fraction = update["progress"].value("fraction", 0.0);
+    EXPECT_GE(fraction, last_fraction);
+    last_fraction = fraction;
+  }
+  EXPECT_EQ(http.del("/v1/jobs/" + id).status, 200);
+  EXPECT_EQ(wait_until_final(http, id)["state"], "JOB_STATE_CANCELLED");
 }
 
 TEST_F(HttpJobEvents, FinishedJobGivesOneEventAndTheStreamEnds) {
@@ -128,29 +170,41 @@ TEST_F(HttpJobEvents, FinishedJobGivesOneEventAndTheStreamEnds) {
 
 TEST_F(HttpJobEvents, CancelledJobEndsItsStreamWithTheCancelledState) {
   HttpTestClient http(server_->http_port());
-  const Json job = submit_job(http, {{"sceneId", "cornell"}, {"width", 512}, {"height", 512}, {"spp", 512}});
+  const Json job = submit_job(http, long_job());  // never ends by itself
   ASSERT_TRUE(job.is_object());
   const std::string id = job["id"];
-  std::thread canceller([&] {
-    HttpTestClient other(server_->http_port());
-    // Cancel once the render has started, so that the stream sees it run first.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (std::chrono::steady_clock::now() < deadline &&
-           other.get("/v1/jobs/" + id).json().value("state", "") != "JOB_STATE_RUNNING") {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    other.del("/v1/jobs/" + id);
-  });
   std::string stream;
+  HttpReply cancel;
   const HttpReply reply = http.get_streaming("/v1/jobs/" + id + "/events", [&](const char* data, size_t n) {
     stream.append(data, n);
+    // Cancel once the stream has shown the job running.
+    if (cancel.status == 0) {
+      for (const Json& update : jobs_of(parse_events(stream))) {
+        if (update.value("state", "") != "JOB_STATE_RUNNING") continue;
+        cancel = HttpTestClient(server_->http_port()).del("/v1/jobs/" + id);
+        break;
+      }
+    }
     return true;
   });
-  canceller.join();
   ASSERT_EQ(reply.status, 200) << reply;
-  const std::vector<ServerSentEvent> events = parse_events(stream);
-  ASSERT_FALSE(events.empty());
-  EXPECT_EQ(Json::parse(events.back().data)["state"], "JOB_STATE_CANCELLED") << stream.substr(0, 2000);
+  ASSERT_EQ(cancel.status, 200) << cancel;
+  EXPECT_EQ(cancel.json()["state"], "JOB_STATE_CANCELLING");
+  const std::vector<Json> jobs = jobs_of(parse_events(stream));
+  ASSERT_FALSE(jobs.empty());
+  const Json& last = jobs.back();
+  EXPECT_EQ(last["state"], "JOB_STATE_CANCELLED") << stream.substr(0, 2000);
+  ASSERT_GE(last["history"].size(), 2u);
+  EXPECT_EQ(last["history"][last["history"].size() - 2]["state"], "JOB_STATE_CANCELLING");
+  EXPECT_EQ(last["history"].back()["reason"], "cancelled by the client");
+  // The stream went on past CANCELLING (not final) and ended right after CANCELLED; once cancelling, the job never
+  // showed as running again.
+  for (size_t i = 0; i + 1 < jobs.size(); ++i) {
+    EXPECT_FALSE(is_final_state(jobs[i]["state"])) << "event " << i;
+    if (jobs[i]["state"] == "JOB_STATE_CANCELLING") {
+      EXPECT_NE(jobs[i + 1]["state"], "JOB_STATE_RUNNING") << "event " << i + 1;
+    }
+  }
 }
 
 TEST_F(HttpJobEvents, UnknownJobIs404BeforeAnyStream) {

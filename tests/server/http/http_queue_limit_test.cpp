@@ -15,15 +15,10 @@ TEST(HttpQueueLimit, FullQueueIs429WithRetryAfter) {
   TemporaryFolder folder;
   ServerProcess server(folder.path() + "/data", {"--workers", "1", "--max-queued-jobs", "1"});
   HttpTestClient http(server.http_port());
-  const Json long_job = {{"sceneId", "cornell"}, {"width", 512}, {"height", 512}, {"spp", 1024}};
-  const Json running = submit_job(http, long_job);
+  const Json running = submit_job(http, long_job());  // never ends by itself
   ASSERT_TRUE(running.is_object());
   // Wait until the worker has it, so that the queue itself is empty again.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (http.get("/v1/jobs/" + running["id"].get<std::string>()).json()["state"] != "JOB_STATE_RUNNING" &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  ASSERT_EQ(wait_until_started(http, running["id"])["state"], "JOB_STATE_RUNNING");
   const Json queued = submit_job(http, tiny_job());
   ASSERT_TRUE(queued.is_object());
 
@@ -32,7 +27,9 @@ TEST(HttpQueueLimit, FullQueueIs429WithRetryAfter) {
   EXPECT_GE(std::stoi(refused.header("Retry-After").empty() ? "0" : refused.header("Retry-After")), 1) << refused;
   EXPECT_EQ(http.get("/v1/jobs").json()["jobs"].size(), 2u);  // the refused one was not recorded
 
-  EXPECT_EQ(http.del("/v1/jobs/" + running["id"].get<std::string>()).status, 200);
+  const HttpReply cancelled = http.del("/v1/jobs/" + running["id"].get<std::string>());
+  EXPECT_EQ(cancelled.status, 200) << cancelled;
+  EXPECT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLING");
   EXPECT_EQ(wait_until_final(http, queued["id"])["state"], "JOB_STATE_SUCCEEDED");
   EXPECT_EQ(http.post_json("/v1/jobs", tiny_job()).status, 202);  // room again
 }

@@ -1,5 +1,7 @@
-// kill -9 during a render, then a restart on the same data folder: the interrupted job runs again and succeeds,
-// and a job that had finished before the kill still serves byte-identical files.
+// kill -9 during a render, then a restart on the same data folder: the interrupted job is queued again and runs
+// again, a job that was waiting completes, and a job that had finished before the kill still serves byte-identical
+// files. And SIGTERM while a job is being cancelled: it ends cancelled and is not run again. The interrupted jobs
+// are long_job(), which never ends by itself, so each is certainly mid-render when the server goes.
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -29,11 +31,18 @@ JobFiles download(HttpTestClient& http, const std::string& id) {
   return files;
 }
 
-TEST(HttpRestart, KillDuringARenderThenRestartFinishesTheJobAndKeepsEarlierFiles) {
+bool has_reason(const Json& job, const std::string& part) {
+  for (const Json& change : job["history"]) {
+    if (change["reason"].get<std::string>().find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(HttpRestart, KillDuringARenderThenRestartRunsTheJobAgainAndKeepsEarlierFiles) {
   TemporaryFolder folder;
   const std::string data = folder.path() + "/data";
   const std::vector<std::string> args{"--workers", "1", "--threads-per-job", "1"};
-  std::string finished_id, interrupted_id;
+  std::string finished_id, interrupted_id, waiting_id;
   JobFiles before;
   {
     ServerProcess server(data, args);
@@ -45,20 +54,16 @@ TEST(HttpRestart, KillDuringARenderThenRestartFinishesTheJobAndKeepsEarlierFiles
     before = download(http, finished_id);
     ASSERT_FALSE(before.exr.empty() || before.png.empty() || before.stats.empty());
 
-    // Seconds of rendering on one thread: the kill lands in the middle of it.
-    const Json interrupted = submit_job(http, {{"sceneId", "cornell"}, {"width", 256}, {"height", 256}, {"spp", 32}});
-    ASSERT_TRUE(interrupted.is_object());
+    const Json interrupted = submit_job(http, long_job());
+    const Json waiting = submit_job(http, tiny_job());  // behind it on the only worker
+    ASSERT_TRUE(interrupted.is_object() && waiting.is_object());
     interrupted_id = interrupted["id"];
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    Json job;
-    do {
-      job = http.get("/v1/jobs/" + interrupted_id).json();
-      if (job["state"] == "JOB_STATE_RUNNING" && job["progress"]["fraction"].get<double>() > 0) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    } while (std::chrono::steady_clock::now() < deadline);
+    waiting_id = waiting["id"];
+    const Json job = wait_until(http, interrupted_id, [](const Json& j) {
+      return j.value("state", "") != "JOB_STATE_QUEUED" && j["progress"].value("fraction", 0.0) > 0;
+    });
     ASSERT_EQ(job["state"], "JOB_STATE_RUNNING") << job.dump();
-    ASSERT_LT(job["progress"]["fraction"].get<double>(), 1.0) << "the render ended before the kill";
-    server.kill_hard();
+    server.kill_hard();  // mid-render: the job never ends by itself
   }
 
   ServerProcess restarted(data, args);
@@ -66,21 +71,59 @@ TEST(HttpRestart, KillDuringARenderThenRestartFinishesTheJobAndKeepsEarlierFiles
   const Json requeued = http.get("/v1/jobs/" + interrupted_id).json();
   ASSERT_TRUE(requeued.is_object());
   EXPECT_FALSE(is_final_state(requeued["state"])) << requeued.dump();
-  const Json done = wait_until_final(http, interrupted_id);
+  EXPECT_TRUE(has_reason(requeued, "requeued after a server restart")) << requeued["history"].dump();
+  // It runs again (a second attempt), first in the queue as before.
+  const Json again = wait_until(http, interrupted_id, [](const Json& j) {
+    return is_final_state(j.value("state", "")) || (j["state"] == "JOB_STATE_RUNNING" && j["attempts"] == 2);
+  });
+  ASSERT_EQ(again["state"], "JOB_STATE_RUNNING") << again.dump();
+  EXPECT_EQ(again["attempts"], 2);
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + interrupted_id + "/image.exr"), 409, "not_ready"));
+  // (It would take too long to finish; the job that waited behind it shows a requeued job running to its files.)
+  EXPECT_EQ(http.del("/v1/jobs/" + interrupted_id).status, 200);
+  const Json done = wait_until_final(http, waiting_id);
   ASSERT_EQ(done["state"], "JOB_STATE_SUCCEEDED") << done.dump();
-  EXPECT_EQ(done["attempts"], 2);
-  bool requeue_recorded = false;
-  for (const Json& change : done["history"]) {
-    requeue_recorded |= change["reason"].get<std::string>().find("restart") != std::string::npos;
-  }
-  EXPECT_TRUE(requeue_recorded) << done["history"].dump();
-  EXPECT_EQ(http.get("/v1/jobs/" + interrupted_id + "/image.exr").status, 200);
+  EXPECT_EQ(done["attempts"], 1);
+  EXPECT_TRUE(has_reason(done, "requeued after a server restart")) << done["history"].dump();
+  EXPECT_EQ(http.get("/v1/jobs/" + waiting_id + "/image.exr").status, 200);
+  EXPECT_EQ(wait_until_final(http, interrupted_id)["state"], "JOB_STATE_CANCELLED");
 
   const JobFiles after = download(http, finished_id);
   EXPECT_TRUE(after.exr == before.exr) << "image.exr changed";
   EXPECT_TRUE(after.png == before.png) << "preview.png changed";
   EXPECT_TRUE(after.stats == before.stats) << "stats.json changed";
-  EXPECT_EQ(http.get("/v1/jobs").json()["jobs"].size(), 2u);
+  EXPECT_EQ(http.get("/v1/jobs").json()["jobs"].size(), 3u);
+}
+
+TEST(HttpRestart, SigtermWhileAJobIsCancellingLeavesItCancelledAndNotRunAgain) {
+  TemporaryFolder folder;
+  const std::string data = folder.path() + "/data";
+  const std::vector<std::string> args{"--workers", "1", "--threads-per-job", "1"};
+  std::string id;
+  {
+    ServerProcess server(data, args);
+    HttpTestClient http(server.http_port());
+    const Json job = submit_job(http, long_job());
+    ASSERT_TRUE(job.is_object());
+    id = job["id"];
+    ASSERT_EQ(wait_until_started(http, id)["state"], "JOB_STATE_RUNNING");
+    const HttpReply cancelled = http.del("/v1/jobs/" + id);
+    ASSERT_EQ(cancelled.status, 200) << cancelled;
+    ASSERT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLING");
+    EXPECT_EQ(server.stop(), 0) << server.output();  // at once, whether or not the worker got to the request
+  }
+  ServerProcess restarted(data, args);
+  HttpTestClient http(restarted.http_port());
+  const Json job = http.get("/v1/jobs/" + id).json();
+  EXPECT_EQ(job["state"], "JOB_STATE_CANCELLED") << job.dump();
+  EXPECT_EQ(job["attempts"], 1);
+  EXPECT_FALSE(has_reason(job, "requeued")) << job["history"].dump();
+  // The only worker is free for the next job, and the cancelled one stays as it was.
+  const Json next = submit_job(http, tiny_job());
+  ASSERT_TRUE(next.is_object());
+  EXPECT_EQ(wait_until_final(http, next["id"])["state"], "JOB_STATE_SUCCEEDED");
+  EXPECT_EQ(http.get("/v1/jobs/" + id).json(), job);
+  EXPECT_TRUE(is_error(http.del("/v1/jobs/" + id), 409, "conflict"));
 }
 
 }  // namespace

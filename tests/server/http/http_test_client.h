@@ -223,10 +223,19 @@ inline Json submit_job(HttpTestClient& client, const Json& spec, httplib::Header
   return reply.status == 202 ? reply.json() : Json();
 }
 
-/// Polls GET /v1/jobs/{id} until a final state (or `timeout`); returns the last job seen.
-inline Json wait_until_final(HttpTestClient& client, const std::string& id,
-                             std::chrono::seconds timeout = std::chrono::seconds(60)) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+/// A render that never ends by itself within a test, on any machine: 2^28 paths (the most a job may have) of up
+/// to 32 bounces, minutes even on many fast cores. Tests that need a job still running (or one still queued
+/// behind it) when they act use it, and cancel it or stop the server.
+inline Json long_job() {
+  return {{"sceneId", "cornell"}, {"width", 128}, {"height", 128}, {"spp", 16384}, {"bounces", 32}};
+}
+
+/// Polls GET /v1/jobs/{id} until `done(job)` holds (or `guard` passes: a guard against a hang, not a measure; it
+/// fails the test); returns the last job seen.
+template <typename Done>
+Json wait_until(HttpTestClient& client, const std::string& id, Done&& done,
+                std::chrono::seconds guard = std::chrono::seconds(120)) {
+  const auto deadline = std::chrono::steady_clock::now() + guard;
   Json job;
   while (std::chrono::steady_clock::now() < deadline) {
     const HttpReply reply = client.get("/v1/jobs/" + id);
@@ -235,11 +244,22 @@ inline Json wait_until_final(HttpTestClient& client, const std::string& id,
       return job;
     }
     job = reply.json();
-    if (is_final_state(job.value("state", ""))) return job;
+    if (done(job)) return job;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  ADD_FAILURE() << "job " << id << " did not finish within " << timeout.count() << " s: " << job.dump();
+  ADD_FAILURE() << "job " << id << " did not get there within " << guard.count() << " s: " << job.dump();
   return job;
+}
+
+/// Polls GET /v1/jobs/{id} until a final state; returns the last job seen.
+inline Json wait_until_final(HttpTestClient& client, const std::string& id,
+                             std::chrono::seconds guard = std::chrono::seconds(120)) {
+  return wait_until(client, id, [](const Json& job) { return is_final_state(job.value("state", "")); }, guard);
+}
+
+/// Polls until the job has left the queue (a worker started it); returns it then.
+inline Json wait_until_started(HttpTestClient& client, const std::string& id) {
+  return wait_until(client, id, [](const Json& job) { return job.value("state", "") != "JOB_STATE_QUEUED"; });
 }
 
 /// Writes bytes to a file (for reading a downloaded image with dacrt::read_image).

@@ -103,9 +103,10 @@ ServerProcess::ServerProcess(const std::string& data_dir, const std::vector<std:
   }
   close(log_fd);
 
-  // The server prints its line once both listeners are bound: poll the log for it.
+  // The server prints its line once both listeners are bound: poll the log for it (the deadline is a guard against
+  // a server that hangs, far beyond a start on a loaded machine).
   static const std::regex listening(R"(dacrt-server: listening http=\S+:(\d+) grpc=\S+:(\d+)\n)");
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  const auto deadline = Clock::now() + std::chrono::seconds(kStartGuardSeconds);
   while (true) {
     const std::string text = read_whole_file(output_path_);
     std::smatch match;
@@ -124,7 +125,8 @@ ServerProcess::ServerProcess(const std::string& data_dir, const std::vector<std:
     if (Clock::now() >= deadline) {
       kill_hard();
       std::filesystem::remove(output_path_);
-      throw std::runtime_error("dacrt-server did not print its listening line within 30 s; its output:\n" + text);
+      throw std::runtime_error("dacrt-server did not print its listening line within " +
+                               std::to_string(kStartGuardSeconds) + " s; its output:\n" + text);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -147,7 +149,7 @@ void ServerProcess::kill_hard() {
 int ServerProcess::stop() {
   if (pid_ <= 0) return -1;
   kill(pid_, SIGTERM);
-  std::optional<int> status = wait_for_exit(pid_, std::chrono::seconds(10));
+  std::optional<int> status = wait_for_exit(pid_, std::chrono::seconds(kStopGuardSeconds));
   if (!status) {
     kill_hard();
     return -1;

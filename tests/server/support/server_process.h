@@ -11,11 +11,16 @@ namespace dacrt::server::testing {
 
 class ServerProcess {
  public:
+  /// Guards against a hang, not measures: a start or a stop takes about a second even on a loaded machine.
+  static constexpr int kStartGuardSeconds = 60;
+  static constexpr int kStopGuardSeconds = 60;
+
   /// Starts DACRT_SERVER_EXE with --listen 127.0.0.1:0 --grpc-listen 127.0.0.1:0 --data-dir data_dir plus
-  /// `extra_args`, and waits (up to 30 s) for its "dacrt-server: listening http=HOST:PORT grpc=HOST:PORT" line
-  /// on stdout. Throws std::runtime_error with the server's output when it exits or times out first.
+  /// `extra_args`, and waits (up to kStartGuardSeconds) for its "dacrt-server: listening http=HOST:PORT
+  /// grpc=HOST:PORT" line on stdout. Throws std::runtime_error with the server's output when it exits or times
+  /// out first.
   ServerProcess(const std::string& data_dir, const std::vector<std::string>& extra_args = {});
-  /// Stops the server (SIGTERM, then SIGKILL after 10 s) if it still runs.
+  /// Stops the server (SIGTERM, then SIGKILL after kStopGuardSeconds) if it still runs.
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -27,7 +32,8 @@ class ServerProcess {
 
   /// SIGKILL, then waits for the process (what a crash or `kill -9` does).
   void kill_hard();
-  /// SIGTERM and waits (up to 10 s); returns the exit status (as from waitpid's WEXITSTATUS, or -1).
+  /// SIGTERM and waits (up to kStopGuardSeconds, then SIGKILL); returns the exit status (as from waitpid's
+  /// WEXITSTATUS, or -1).
   int stop();
   bool running() const;
   /// Everything the server wrote to stdout and stderr so far (for failure messages).
