@@ -115,7 +115,7 @@ RayStream derive_secondary_rays(const RayStream& primary, const HitStream& hits,
       if (n == Vec3f{}) n = -incoming;
       if (dot(incoming, n) > 0.f) n = -n;
       const Vec3f p = hit_point(primary, i, hits.t[i], mesh, triangle);
-      out.set(k, offset_ray_origin(p, n), bounce(i, incoming, n), 0.f, kInfinity);
+      out.set(k, offset_ray_origin(p, n, triangle_scale(mesh, triangle)), bounce(i, incoming, n), 0.f, kInfinity);
     }
   });
   return out;
@@ -216,6 +216,18 @@ Vec3f offset_ray_origin(const Vec3f& p, const Vec3f& n) {
     }
   }
   return out;
+}
+
+Vec3f offset_ray_origin(const Vec3f& p, const Vec3f& n, float triangle_scale) {
+  const float scale = std::fmax(std::fabs(triangle_scale), max_abs_component(p));
+  const float ulp = std::nextafter(scale, kInfinity) - scale;
+  return offset_ray_origin(p, n) + n * (kTriangleScaleUlps * ulp);
+}
+
+float triangle_scale(const TriangleMesh& mesh, size_t triangle) {
+  float scale = 0.f;
+  for (int corner = 0; corner < 3; ++corner) scale = std::fmax(scale, max_abs_component(mesh.vertex(triangle, corner)));
+  return scale;
 }
 
 Vec3f geometric_normal(const TriangleMesh& mesh, size_t triangle) {

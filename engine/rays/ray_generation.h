@@ -38,6 +38,18 @@ RayStream make_diffuse_rays(const RayStream& primary, const HitStream& hits, con
 /// ch. 6, 2019). Secondary rays then start at tmin = 0 without excluding the triangle they leave.
 Vec3f offset_ray_origin(const Vec3f& p, const Vec3f& n);
 
+/// As above, then a further kTriangleScaleUlps ulps of `triangle_scale` (the largest |coordinate| of the
+/// triangle's vertices) along n. Wächter & Binder's step is relative to p's own coordinates, but the watertight
+/// test's t is rounded relative to the vertices (their differences from the origin): on conference.glb's floor
+/// (y = -1.57, x and z up to 1653) the 256-ulp step in y (3e-5) is below that error (~1e-4), and DACRT hit the
+/// floor it left on 74,280 of 1M mirror rays (dacrt-bench --explain-mismatches); 4 ulps of the triangle's scale
+/// removed every such hit, 32 leave 8x margin and keep the whole step within 288 ulps of the largest coordinate.
+Vec3f offset_ray_origin(const Vec3f& p, const Vec3f& n, float triangle_scale);
+inline constexpr float kTriangleScaleUlps = 32.f;
+
+/// max |component| over the triangle's three vertices: the scale its ray/triangle tests round at.
+float triangle_scale(const TriangleMesh& mesh, size_t triangle);
+
 /// The unit geometric normal of a triangle, cross(b - a, c - a) normalised in double so tiny triangles do not
 /// underflow; (0, 0, 0) for a degenerate triangle.
 Vec3f geometric_normal(const TriangleMesh& mesh, size_t triangle);

@@ -106,6 +106,7 @@ LightSampler::LightSampler(const SurfaceShader& shader, const BBox3f& bounds, bo
       e.e1 = scene.mesh.vertex(t, 1) - e.a;
       e.e2 = scene.mesh.vertex(t, 2) - e.a;
       e.ng = geometric_normal(scene.mesh, t);
+      e.scale = triangle_scale(scene.mesh, t);
       e.area = area;
       e.double_sided = m.double_sided;
       e.textured = m.emissive_texture.present() && shader.features().textures;
@@ -192,7 +193,7 @@ bool LightSampler::sample_triangle(size_t k, float pick_pdf, const Vec3f& p, flo
   if (!(out.pdf > 0.f) || !std::isfinite(out.pdf)) return false;
   out.radiance_over_pdf = le * (1.f / out.pdf);
   // Aim at the point moved off the emitter towards p, so the shadow ray cannot hit the emitter itself.
-  out.target = offset_ray_origin(q, dot(e.ng, out.wi) < 0.f ? e.ng : -e.ng);
+  out.target = offset_ray_origin(q, dot(e.ng, out.wi) < 0.f ? e.ng : -e.ng, e.scale);
   return is_finite(out.radiance_over_pdf);
 }
 

@@ -54,6 +54,7 @@ class LightSampler {
     Vec3f ng;            ///< unit geometric normal (front side)
     Vec3f emission;      ///< radiance when untextured
     float area;
+    float scale;         ///< triangle_scale(): what the offset of a shadow ray's end must clear
     bool double_sided;
     bool textured;       ///< emission from the texture at the sampled UV (SurfaceShader::emission)
   };

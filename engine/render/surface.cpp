@@ -40,6 +40,7 @@ SurfaceHit SurfaceShader::point(uint32_t triangle, float b1, float b2) const {
   const TriangleMesh& mesh = scene_.mesh;
   SurfaceHit h;
   h.triangle = triangle;
+  h.scale = triangle_scale(mesh, triangle);
   h.material = &scene_.material_of(triangle);
   const Vec3f a = mesh.vertex(triangle, 0), b = mesh.vertex(triangle, 1), c = mesh.vertex(triangle, 2);
   h.p = a * (1.f - b1 - b2) + b * b1 + c * b2;
@@ -80,6 +81,7 @@ SurfaceHit SurfaceShader::hit(uint32_t triangle, const Vec3f& o, const Vec3f& d,
   }
   SurfaceHit h;
   h.triangle = triangle;
+  h.scale = triangle_scale(mesh, triangle);
   h.material = &scene_.material_of(triangle);
   h.p = {float(p.x), float(p.y), float(p.z)};
   h.b1 = float(b1);

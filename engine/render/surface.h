@@ -23,6 +23,7 @@ struct SurfaceHit {
   float b1 = 0.f, b2 = 0.f;  ///< barycentric weights of the triangle's second and third vertex
   float u = 0.f, v = 0.f;    ///< TEXCOORD_0
   uint32_t triangle = 0;
+  float scale = 0.f;  ///< triangle_scale(): what offset_ray_origin must clear to leave the triangle (ray_generation.h)
   const Material* material = nullptr;
 };
 

@@ -44,7 +44,7 @@ void copy_ray(const RayStream& from, size_t i, RayStream& to, size_t j) {
 /// The origin just past a cut-away hit, on the side the ray travels to: the continuation neither re-hits the
 /// same plane nor skips a surface behind it.
 Vec3f past_the_surface(const SurfaceHit& h, const Vec3f& d) {
-  return offset_ray_origin(h.p, dot(d, h.ng) > 0.f ? h.ng : -h.ng);
+  return offset_ray_origin(h.p, dot(d, h.ng) > 0.f ? h.ng : -h.ng, h.scale);
 }
 
 }  // namespace
@@ -412,7 +412,7 @@ void WavefrontIntegrator::shade(int bounce, WaveFilm& film, Counters& counters) 
           if (!is_black(f)) {
             const float w = ls.delta ? 1.f : power_heuristic(ls.pdf, pdf_bsdf);
             const Vec3f light = hadamard(hadamard(s.throughput, f), ls.radiance_over_pdf) * w;
-            const Vec3f origin = offset_ray_origin(h.p, ng);
+            const Vec3f origin = offset_ray_origin(h.p, ng, h.scale);
             Vec3f dir = ls.wi;
             float tmax = kInfinity;
             bool ok = is_finite(light) && !is_black(light);
@@ -449,7 +449,7 @@ void WavefrontIntegrator::shade(int bounce, WaveFilm& film, Counters& counters) 
         throughput = throughput * (1.f / q);
       }
       if (!is_finite(throughput) || is_black(throughput)) continue;
-      rays_.set(i, offset_ray_origin(h.p, sample.transmitted ? -ng : ng), wi, 0.f, kInfinity);
+      rays_.set(i, offset_ray_origin(h.p, sample.transmitted ? -ng : ng, h.scale), wi, 0.f, kInfinity);
       states_[i] = PathState{s.path, sample.delta ? 0.f : sample.pdf, 0.f, throughput};
       alive_[i] = 1;
       refraction += sample.transmitted;
