@@ -116,24 +116,7 @@ double DoubleOracle::plane_sine(uint32_t a, uint32_t b) const {
   return norm3(c) / (la * lb);
 }
 
-OracleClosest DoubleOracle::closest(const OracleRay& ray) const {
-  OracleClosest best;
-  best.t = ray.tmax;
-  const size_t n = triangle_count();
-  for (size_t i = 0; i < n; ++i) {
-    const double *a = &a_[3 * i], *nn = &n_[3 * i];
-    const double denom = dot3(nn, ray.d);
-    if (denom == 0) continue;
-    const double t = (nn[0] * (a[0] - ray.o[0]) + nn[1] * (a[1] - ray.o[1]) + nn[2] * (a[2] - ray.o[2])) / denom;
-    if (!(t >= ray.tmin && t <= best.t)) continue;
-    if (t == best.t && best.prim != HitStream::kNoHit) continue;  // equal t: the lower index (seen first) stays
-    if (!crosses(ray.o, ray.d, a, &e1_[3 * i], &e2_[3 * i])) continue;
-    best.t = t;
-    best.prim = static_cast<uint32_t>(i);
-  }
-  if (best.prim == HitStream::kNoHit) best.t = ray.tmax;
-  return best;
-}
+OracleClosest DoubleOracle::closest(const OracleRay& ray) const { return closest_clear(ray, nullptr); }
 
 OracleClosest DoubleOracle::closest_clear(const OracleRay& ray,
                                           const std::function<double(double t)>& min_margin) const {
@@ -148,7 +131,7 @@ OracleClosest DoubleOracle::closest_clear(const OracleRay& ray,
     if (!(t >= ray.tmin && t <= best.t)) continue;
     if (t == best.t && best.prim != HitStream::kNoHit) continue;
     if (!crosses(ray.o, ray.d, a, &e1_[3 * i], &e2_[3 * i])) continue;
-    if (intersect(ray, static_cast<uint32_t>(i)).margin <= min_margin(t)) continue;
+    if (min_margin && intersect(ray, static_cast<uint32_t>(i)).margin <= min_margin(t)) continue;
     best.t = t;
     best.prim = static_cast<uint32_t>(i);
   }

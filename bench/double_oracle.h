@@ -61,7 +61,7 @@ class DoubleOracle {
   /// Brute force over every triangle.
   OracleClosest closest(const OracleRay& ray) const;
   /// As closest, but only triangles the ray meets at least min_margin(t) inside their edges count: the closest
-  /// hit no float test may miss.
+  /// hit no float test may miss. An empty min_margin counts every triangle the ray crosses (closest itself).
   OracleClosest closest_clear(const OracleRay& ray, const std::function<double(double t)>& min_margin) const;
   /// Whether another triangle of `others` covers the far side of triangle's edge opposite vertex `edge`, as
   /// the ray sees it: it has the same two edge vertices and its third vertex projects (along the ray) to the
