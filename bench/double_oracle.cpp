@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dacrt::bench {
 namespace {
@@ -116,6 +117,13 @@ double DoubleOracle::plane_sine(uint32_t a, uint32_t b) const {
   return norm3(c) / (la * lb);
 }
 
+double DoubleOracle::plane_distance(const OracleRay& ray, size_t i) const {
+  const double *a = &a_[3 * i], *nn = &n_[3 * i];
+  const double denom = dot3(nn, ray.d);
+  if (denom == 0) return std::numeric_limits<double>::quiet_NaN();  // parallel to the plane
+  return (nn[0] * (a[0] - ray.o[0]) + nn[1] * (a[1] - ray.o[1]) + nn[2] * (a[2] - ray.o[2])) / denom;
+}
+
 OracleClosest DoubleOracle::closest(const OracleRay& ray) const { return closest_clear(ray, nullptr); }
 
 OracleClosest DoubleOracle::closest_clear(const OracleRay& ray,
@@ -124,13 +132,10 @@ OracleClosest DoubleOracle::closest_clear(const OracleRay& ray,
   best.t = ray.tmax;
   const size_t n = triangle_count();
   for (size_t i = 0; i < n; ++i) {
-    const double *a = &a_[3 * i], *nn = &n_[3 * i];
-    const double denom = dot3(nn, ray.d);
-    if (denom == 0) continue;
-    const double t = (nn[0] * (a[0] - ray.o[0]) + nn[1] * (a[1] - ray.o[1]) + nn[2] * (a[2] - ray.o[2])) / denom;
+    const double t = plane_distance(ray, i);  // NaN (parallel) fails the range test below
     if (!(t >= ray.tmin && t <= best.t)) continue;
     if (t == best.t && best.prim != HitStream::kNoHit) continue;
-    if (!crosses(ray.o, ray.d, a, &e1_[3 * i], &e2_[3 * i])) continue;
+    if (!crosses(ray.o, ray.d, &a_[3 * i], &e1_[3 * i], &e2_[3 * i])) continue;
     if (min_margin && intersect(ray, static_cast<uint32_t>(i)).margin <= min_margin(t)) continue;
     best.t = t;
     best.prim = static_cast<uint32_t>(i);
@@ -182,10 +187,7 @@ std::vector<uint32_t> DoubleOracle::candidates(const OracleRay& ray, double t_lo
   std::vector<uint32_t> out;
   const size_t n = triangle_count();
   for (size_t i = 0; i < n; ++i) {
-    const double *a = &a_[3 * i], *nn = &n_[3 * i];
-    const double denom = dot3(nn, ray.d);
-    if (denom == 0) continue;
-    const double t = (nn[0] * (a[0] - ray.o[0]) + nn[1] * (a[1] - ray.o[1]) + nn[2] * (a[2] - ray.o[2])) / denom;
+    const double t = plane_distance(ray, i);  // NaN (parallel) fails the range test below
     if (!(t >= t_lo && t <= t_hi)) continue;
     const OracleTriangleHit h = intersect(ray, static_cast<uint32_t>(i));
     if (!h.degenerate && !h.parallel && h.outside <= max_outside) out.push_back(static_cast<uint32_t>(i));

@@ -58,6 +58,8 @@ class DoubleOracle {
   OracleTriangleHit intersect(const OracleRay& ray, uint32_t triangle) const;
   /// sin of the angle between two triangles' planes (0: parallel or coplanar; 1 for a degenerate one).
   double plane_sine(uint32_t a, uint32_t b) const;
+  /// Distance along the ray to triangle i's plane; NaN when the ray is parallel to it.
+  double plane_distance(const OracleRay& ray, size_t i) const;
   /// Brute force over every triangle.
   OracleClosest closest(const OracleRay& ray) const;
   /// As closest, but only triangles the ray meets at least min_margin(t) inside their edges count: the closest
