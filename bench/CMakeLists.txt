@@ -10,6 +10,7 @@ add_library(dacrt_bench_core STATIC
   machine_info.cpp
   report_table.cpp
   report_json.cpp
+  report_profile.cpp
   scene_naming.cpp
   hit_comparison.cpp
   double_oracle.cpp
@@ -17,7 +18,7 @@ add_library(dacrt_bench_core STATIC
   mismatch_report.cpp
 )
 target_include_directories(dacrt_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine nlohmann_json::nlohmann_json)
 add_library(dacrt::bench ALIAS dacrt_bench_core)
 
 add_executable(dacrt-bench main.cpp)

@@ -7,21 +7,74 @@
 
 namespace dacrt::bench {
 
+const std::vector<MethodVariant>& method_variants() {
+  static const std::vector<MethodVariant> variants{
+      {"ours-no-split-cost", "ours", "ours without the ray-sampled split cost (SAH instead)",
+       [](DacrtConfig& c) { c.ray_sampled_split_cost = false; }},
+      {"ours-no-order", "ours", "ours without the sampled traversal order (first ray's instead)",
+       [](DacrtConfig& c) { c.sampled_traversal_order = false; }},
+      {"ours-no-skip", "ours", "ours without filter skipping",
+       [](DacrtConfig& c) { c.skip_filtering = false; }},
+      {"afra-paper", "afra", "afra with the recursion as published: two-pass filter, every child at the front",
+       [](DacrtConfig& c) { c = c.with_paper_recursion(); }},
+      {"ours-paper", "ours", "ours with the recursion as published: two-pass filter, every child at the front",
+       [](DacrtConfig& c) { c = c.with_paper_recursion(); }},
+      {"afra-two-pass", "afra", "afra with the two-pass filter (classify all, then swap)",
+       [](DacrtConfig& c) { c.one_pass_filter = false; }},
+      {"afra-all-front", "afra", "afra gathering the second child's rays at the front too",
+       [](DacrtConfig& c) { c.child_placement = ChildPlacement::front; }},
+      {"afra-fewer-swaps", "afra", "afra gathering each child's rays at the end that needs fewer swaps",
+       [](DacrtConfig& c) { c.child_placement = ChildPlacement::fewer_swaps; }},
+      {"ours-fewer-swaps", "ours", "ours gathering each child's rays at the end that needs fewer swaps",
+       [](DacrtConfig& c) { c.child_placement = ChildPlacement::fewer_swaps; }},
+      {"ours-two-pass", "ours", "ours with the two-pass filter (classify all, then swap)",
+       [](DacrtConfig& c) { c.one_pass_filter = false; }},
+      {"ours-neither", "ours", "ours counting a sample that misses both candidates for neither child",
+       [](DacrtConfig& c) { c.double_miss_counts_right = false; }},
+  };
+  return variants;
+}
+
+namespace {
+
+const MethodVariant* find_variant(std::string_view method) {
+  for (const MethodVariant& v : method_variants()) {
+    if (v.name == method) return &v;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string variant_base(std::string_view method) {
+  const MethodVariant* v = find_variant(method);
+  return v ? v->base : std::string();
+}
+
 const std::vector<std::string>& ablation_method_names() {
   static const std::vector<std::string> names{"ours-no-split-cost", "ours-no-order", "ours-no-skip"};
   return names;
 }
 
+const std::vector<std::string>& recursion_ablation_method_names() {
+  static const std::vector<std::string> names{"afra-paper", "ours-paper", "afra-two-pass", "afra-all-front"};
+  return names;
+}
+
 bool is_known_method(std::string_view method) {
-  if (method == "embree-robust") return true;
-  const auto& ablations = ablation_method_names();
-  if (std::find(ablations.begin(), ablations.end(), method) != ablations.end()) return true;
-  const std::vector<std::string> names = tracer_names();
+  const std::vector<std::string> names = known_method_names();
   return std::find(names.begin(), names.end(), method) != names.end();
 }
 
+std::vector<std::string> known_method_names() {
+  std::vector<std::string> names = tracer_names();
+  for (const MethodVariant& v : method_variants()) names.push_back(v.name);
+  names.push_back("embree-robust");
+  return names;
+}
+
 bool is_dacrt_method(std::string_view method) {
-  return method == "afra" || method == "ours" || method.starts_with("ours-no-");
+  return method == "afra" || method == "ours" || find_variant(method) != nullptr;
 }
 
 std::unique_ptr<Tracer> make_bench_tracer(std::string_view method, const TracerOptions& options) {
@@ -31,21 +84,14 @@ std::unique_ptr<Tracer> make_bench_tracer(std::string_view method, const TracerO
     robust.robust = true;
     return make_embree_tracer(options, robust);
   }
-  if (!method.starts_with("ours-no-")) return make_tracer(method, options);
-  // Ablation: all of Nabata et al.'s mechanisms but one, set by hand (keep_mechanisms = true).
-  TracerOptions ablated = options;
-  ablated.dacrt.ray_sampled_split_cost = ablated.dacrt.sampled_traversal_order = ablated.dacrt.skip_filtering = true;
-  if (method == "ours-no-split-cost") {
-    ablated.dacrt.ray_sampled_split_cost = false;
-  } else if (method == "ours-no-order") {
-    ablated.dacrt.sampled_traversal_order = false;
-  } else if (method == "ours-no-skip") {
-    ablated.dacrt.skip_filtering = false;
-  } else {
-    throw std::invalid_argument("unknown ablation method '" + std::string(method) +
-                                "' (use ours-no-split-cost, ours-no-order or ours-no-skip)");
-  }
-  return make_tracer("ours", ablated, /*keep_mechanisms=*/true);
+  const MethodVariant* variant = find_variant(method);
+  if (!variant) return make_tracer(method, options);
+  // The base method's mechanisms, then the variant's change, set by hand (keep_mechanisms = true).
+  TracerOptions adjusted = options;
+  const bool ours = variant->base == "ours";
+  adjusted.dacrt.ray_sampled_split_cost = adjusted.dacrt.sampled_traversal_order = adjusted.dacrt.skip_filtering = ours;
+  variant->adjust(adjusted.dacrt);
+  return make_tracer(variant->base, adjusted, /*keep_mechanisms=*/true);
 }
 
 }  // namespace dacrt::bench

@@ -1,6 +1,7 @@
 #pragma once
-// Method names dacrt-bench understands: the tracer factory's, plus the ablation variants of `ours`, each with
-// one of the three mechanisms of Nabata et al. switched off.
+// Method names dacrt-bench understands: the tracer factory's, the ablation variants of `ours` (each with one of
+// Nabata et al.'s three mechanisms off), the variants of the shared recursion (each of issue 9's changes off, or
+// both: the recursion as the papers describe it), and Embree in robust mode.
 
 #include <memory>
 #include <string>
@@ -11,16 +12,27 @@
 
 namespace dacrt::bench {
 
-/// "ours-no-split-cost", "ours-no-order", "ours-no-skip".
+/// Variants of a DACRT method: its base ("afra" or "ours") with some DacrtConfig switches changed.
+struct MethodVariant {
+  std::string name;
+  std::string base;
+  std::string description;  ///< what is changed, for --help and the README
+  void (*adjust)(DacrtConfig&);
+};
+const std::vector<MethodVariant>& method_variants();
+
+/// The base method of a variant ("afra" or "ours"); empty for a method that is no variant.
+std::string variant_base(std::string_view method);
+/// "ours-no-split-cost", "ours-no-order", "ours-no-skip": what --ablation adds.
 const std::vector<std::string>& ablation_method_names();
-
-/// The tracer factory's names, the ablations, and "embree-robust" (Embree with EmbreeOptions::robust).
+/// "afra-paper", "ours-paper", "afra-two-pass", "afra-all-front": the shared recursion's ablation.
+const std::vector<std::string>& recursion_ablation_method_names();
+/// The tracer factory's names, the variants, and "embree-robust" (Embree with EmbreeOptions::robust).
 bool is_known_method(std::string_view method);
-
-/// The DACRT methods (afra, ours and its ablations) must agree ray for ray; Embree may differ on ties.
+std::vector<std::string> known_method_names();
+/// The DACRT methods (afra, ours and their variants) must agree ray for ray; Embree may differ on ties.
 bool is_dacrt_method(std::string_view method);
-
-/// A tracer for `method`, ablations included. Throws std::invalid_argument for an unknown name.
+/// A tracer for `method`, variants included. Throws std::invalid_argument for an unknown name.
 std::unique_ptr<Tracer> make_bench_tracer(std::string_view method, const TracerOptions& options);
 
 }  // namespace dacrt::bench

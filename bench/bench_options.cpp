@@ -69,7 +69,7 @@ std::string bench_usage() {
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
       "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
-      "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F]\n"
+      "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F] [--profile]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
       "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable, each scene\n"
@@ -87,7 +87,9 @@ std::string bench_usage() {
       "  --ablation   also run ours with each of its three mechanisms switched off in turn\n"
       "  --json F     write every result, with all counters, to F\n"
       "  --seed S     seed of the pixel jitter and the diffuse bounces (default 1)\n"
-      "  --repeat N   trace each stream N times and report the fastest (default 1)\n"
+      "  --repeat N   after a first (cold) call on a fresh tracer, trace each stream N more times (warm,\n"
+      "               reusing the tracer's buffers) and report their median (default 3); both are\n"
+      "               split into setup (ray records, results back) and traverse\n"
       "  --isa I      SIMD kernels of the DACRT methods (default auto)\n"
       "  --bins K, --leaf-rays N, --leaf-triangles N\n"
       "               DACRT parameters shared by afra and ours (defaults 16, 8, 8: see dacrt_config.h)\n"
@@ -99,6 +101,9 @@ std::string bench_usage() {
       "               tie, self_hit, reference_wrong, other_wrong, edge_graze or unexplained (see\n"
       "               bench/mismatch_explainer.h), with counts by reason and a few examples\n"
       "  --explain-csv F  write every ray checked by --explain-mismatches to F as CSV\n"
+      "  --profile    time each phase of the DACRT recursion (sampling, binning, classification, partition or\n"
+      "               the one-pass filter, leaves) per band of 4 depths, with work counts and unit costs, and\n"
+      "               ours' sampling decisions; printed after the table and written to the JSON (\"profile\")\n"
       "\n"
       "Hits are compared with the first DACRT method given (the reference). Per ray: identical (same\n"
       "triangle, same t), t_ulp_difference (same triangle, t within tolerance), t_mismatch (same triangle,\n"
@@ -135,6 +140,9 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
     };
     if (option == "--help" || option == "-h") {
       o.help = true;
+    } else if (option == "--profile") {
+      if (has_inline_value) throw std::invalid_argument("--profile takes no value");
+      o.profile = true;
     } else if (option == "--ablation") {
       if (has_inline_value) throw std::invalid_argument("--ablation takes no value");
       o.ablation = true;
@@ -163,10 +171,7 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       for (const std::string& m : o.methods) {
         if (!is_known_method(m)) {
           std::string known;
-          for (const std::string& name : tracer_names()) known += name + ", ";
-          for (const std::string& name : ablation_method_names()) known += name + ", ";
-          known += "embree-robust, ";
-          known.resize(known.size() - 2);
+          for (const std::string& name : known_method_names()) known += (known.empty() ? "" : ", ") + name;
           throw std::invalid_argument("--methods: unknown method '" + m + "' (known: " + known + ")");
         }
       }

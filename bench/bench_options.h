@@ -22,13 +22,14 @@ struct BenchOptions {
   bool ablation = false;                              ///< also run `ours` with each mechanism off in turn
   std::string json_path;                              ///< empty: no JSON
   uint64_t seed = 1;
-  int repeat = 1;                                     ///< runs per trace; the minimum time is reported
+  int repeat = 3;                                     ///< warm calls after the cold one; their median is reported
   KernelIsa isa = KernelIsa::automatic;
   DacrtConfig dacrt;                                  ///< shared parameters of afra and ours (--bins, --leaf-*)
   /// --explain-mismatches N: check up to N disagreeing rays per stream and method against the double-precision
   /// oracle and report their classes (mismatch_explainer.h); 0 = off.
   size_t explain_mismatches = 0;
   std::string explain_csv_path;                       ///< --explain-csv F: every checked ray as a CSV line
+  bool profile = false;                               ///< --profile: time each phase of the DACRT recursion
   bool help = false;
 };
 

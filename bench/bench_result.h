@@ -23,8 +23,15 @@ struct BenchResult {
   uint64_t rays = 0;
   uint64_t hits = 0;           ///< rays with a closest hit
   double build_ms = 0;         ///< the tracer's set_scene for this scene
-  double trace_ms = 0;         ///< TraceStats::trace_ms, the fastest of --repeat runs
-  TraceStats stats;            ///< counters of the last run (the methods are deterministic)
+  /// Warm: the median of the --repeat calls that follow the first (TraceStats::trace_ms of that run); the
+  /// tracer's working buffers exist and are touched, as in a renderer's steady state.
+  double trace_ms = 0;
+  double setup_ms = 0;         ///< of the warm median run: all but the traversal (records, results back)
+  double traverse_ms = 0;      ///< of the warm median run: the recursion, or Embree's traversal
+  double warm_min_ms = 0;      ///< the fastest warm run, for reference
+  /// Cold: the first call on a tracer that has just been given the scene (its buffers not yet allocated).
+  double cold_ms = 0, cold_setup_ms = 0, cold_traverse_ms = 0;
+  TraceStats stats;            ///< counters of the warm median run (the methods are deterministic)
 
   // Against the reference (hit_comparison.h has the rule and the tolerances). Every ray is in exactly one of
   // identical, t_ulp_differences, t_mismatches, ties and mismatches.

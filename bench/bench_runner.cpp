@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -24,13 +25,6 @@
 namespace dacrt::bench {
 namespace {
 
-struct BuiltTracer {
-  std::string method;
-  std::unique_ptr<Tracer> tracer;
-  double build_ms = 0;
-  size_t largest_stream = 0;  ///< tracers keep their per-ray scratch between calls, see measure()
-};
-
 /// The hits of the first DACRT method are the reference: DACRT is exact (closest hit, ties to the lower
 /// triangle), so every other DACRT variant must reproduce them ray for ray; Embree may differ on ties and edges.
 std::string reference_method(const std::vector<std::string>& methods) {
@@ -40,35 +34,47 @@ std::string reference_method(const std::vector<std::string>& methods) {
   return methods.front();
 }
 
-/// Traces `rays` `repeat` times and measures them. Memory: the hit stream is allocated and touched before
-/// the baseline is read, and freed heap pages are returned first, so peak - baseline is what the tracer itself
-/// allocates during the call (for DACRT: reciprocal directions and ray index arrays). bytes_per_ray adds the
-/// 32-byte ray and 8-byte hit that must exist for the call anyway: the memory per ray in flight. Anything else
-/// alive (the camera stream a secondary stream came from, the reference hits) is in the baseline, not counted.
-/// The tracers keep their scratch arrays between calls and only grow them, so the delta is their whole working
-/// memory only when the stream is larger than any they traced before (`grows_scratch`); otherwise both per-ray
-/// figures are NaN (null in JSON) rather than a misleading near-zero.
-BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, bool grows_scratch, HitStream& hits) {
+/// Traces `rays` once cold and `repeat` times warm on a tracer built for this stream alone, and measures it.
+/// Cold: the first call, which allocates and first touches the tracer's working buffers. Warm: the median of the
+/// calls after it, which reuse them (how the renderer and the service call a tracer: once per bounce or job).
+/// Memory: the hit stream is allocated and touched before the baseline is read, and freed heap pages are
+/// returned first, so peak - baseline is what the tracer itself allocates for the stream (for DACRT: the ray
+/// records, the mask, the triangle index array). bytes_per_ray adds the 32-byte ray and 8-byte hit that must
+/// exist for the call anyway: the memory per ray in flight. Anything else alive (the camera stream a secondary
+/// stream came from, the reference hits) is in the baseline, not counted.
+BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, HitStream& hits) {
   BenchResult r;
   hits = HitStream{};
   hits.resize(rays.size());
   release_free_memory();
   r.rss_before_mb = current_rss_mb();
   r.peak_reset = reset_peak_rss();
-  double best_ms = std::numeric_limits<double>::infinity();
-  for (int run = 0; run < repeat; ++run) {
+  const auto timed_call = [&] {
     const auto start = std::chrono::steady_clock::now();
-    r.stats = tracer.trace_closest(rays, hits);
-    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    TraceStats stats = tracer.trace_closest(rays, hits);
     // TraceStats::trace_ms is the tracer's own wall time of the call; fall back to ours should it leave it unset.
-    best_ms = std::min(best_ms, r.stats.trace_ms > 0 ? r.stats.trace_ms : wall_ms);
-  }
+    if (stats.trace_ms <= 0) {
+      stats.trace_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    return stats;
+  };
+  const TraceStats cold = timed_call();
   r.peak_rss_mb = peak_rss_mb();
-  r.trace_ms = best_ms;
+  r.cold_ms = cold.trace_ms;
+  r.cold_traverse_ms = cold.traverse_ms;
+  r.cold_setup_ms = cold.trace_ms - cold.traverse_ms;
+  std::vector<TraceStats> warm;
+  for (int run = 0; run < repeat; ++run) warm.push_back(timed_call());
+  std::sort(warm.begin(), warm.end(), [](const TraceStats& a, const TraceStats& b) { return a.trace_ms < b.trace_ms; });
+  r.stats = warm[(warm.size() - 1) / 2];  // the lower median: a run that happened
+  r.trace_ms = r.stats.trace_ms;
+  r.traverse_ms = r.stats.traverse_ms;
+  r.setup_ms = r.stats.trace_ms - r.stats.traverse_ms;
+  r.warm_min_ms = warm.front().trace_ms;
   r.rays = rays.size();
   r.hits = static_cast<uint64_t>(std::count_if(hits.prim.begin(), hits.prim.end(),
                                                [](uint32_t p) { return p != HitStream::kNoHit; }));
-  if (grows_scratch && r.peak_reset && r.rays > 0 && r.rss_before_mb >= 0 && r.peak_rss_mb >= 0) {
+  if (r.peak_reset && r.rays > 0 && r.rss_before_mb >= 0 && r.peak_rss_mb >= 0) {
     r.tracer_bytes_per_ray = std::max(0.0, r.peak_rss_mb - r.rss_before_mb) * 1024.0 * 1024.0 / double(r.rays);
     r.bytes_per_ray = r.tracer_bytes_per_ray + double(rays.bytes()) / double(r.rays) + 8.0;
   } else {
@@ -111,6 +117,7 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
   tracer_options.isa = options.isa;
   tracer_options.dacrt = options.dacrt;
   tracer_options.chunks_per_thread = options.chunks_per_thread;
+  tracer_options.profile = options.profile;
   const std::string reference = reference_method(options.methods);
   // The reference runs first on every stream, so every other method is compared as soon as it finishes.
   std::vector<std::string> order{reference};
@@ -132,47 +139,42 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
       if (!oracle) oracle.emplace(scene.mesh);
       return *oracle;
     };
-    std::vector<BuiltTracer> tracers;
+    // Each stream gets a fresh tracer per method (so that its first call is a cold one); the build is timed once.
+    std::map<std::string, double> build_ms;
     for (const std::string& m : order) {
-      BuiltTracer b{m, make_bench_tracer(m, tracer_options)};
-      b.tracer->set_scene(scene.mesh);
-      b.build_ms = b.tracer->build_ms();
+      auto tracer = make_bench_tracer(m, tracer_options);
+      tracer->set_scene(scene.mesh);
+      build_ms[m] = tracer->build_ms();
       log << "  build " << std::left << std::setw(20) << m << std::right << std::fixed << std::setprecision(1)
-          << b.build_ms << " ms\n";
-      tracers.push_back(std::move(b));
+          << build_ms[m] << " ms\n";
     }
     // Secondary streams start where the camera rays hit; Embree finds those fastest. Which tracer does it does
     // not matter for the measurement, only for which stream is measured.
-    Tracer* primary_tracer = nullptr;
-    std::unique_ptr<Tracer> own_primary_tracer;
-    for (const BuiltTracer& b : tracers) {
-      if (b.method == "embree") primary_tracer = b.tracer.get();
-    }
-    if (!primary_tracer && needs_primary_hits) {
-      own_primary_tracer = make_tracer("embree", tracer_options);
-      own_primary_tracer->set_scene(scene.mesh);
-      primary_tracer = own_primary_tracer.get();
-    }
-    if (!primary_tracer) primary_tracer = tracers.front().tracer.get();  // unused: only primary kinds
+    std::unique_ptr<Tracer> primary_tracer = make_tracer(needs_primary_hits ? "embree" : "naive", tracer_options);
+    if (needs_primary_hits) primary_tracer->set_scene(scene.mesh);  // (naive: unused, only primary kinds)
 
     for (const int size : options.sizes) {
       BenchStreams streams(scene, size, options.spp, options.seed);
       for (const std::string& kind : options.kinds) {
         const RayStream& rays = streams.stream(kind, *primary_tracer);
         HitStream reference_hits, hits;
-        for (BuiltTracer& b : tracers) {
-          BenchResult r = measure(*b.tracer, rays, options.repeat, rays.size() > b.largest_stream, hits);
-          b.largest_stream = std::max(b.largest_stream, rays.size());
+        for (const std::string& method : order) {
+          BenchResult r;
+          {
+            auto tracer = make_bench_tracer(method, tracer_options);
+            tracer->set_scene(scene.mesh);
+            r = measure(*tracer, rays, options.repeat, hits);
+          }
           r.scene = label.name;
           r.scene_file = label.file;
           r.triangles = scene.mesh.triangle_count();
           r.size = size;
           r.spp = options.spp;
           r.kind = kind;
-          r.method = b.method;
+          r.method = method;
           r.threads = options.threads;
-          r.build_ms = b.build_ms;
-          if (b.method == reference) {
+          r.build_ms = build_ms[method];
+          if (method == reference) {
             reference_hits = std::move(hits);
           } else {
             r.reference = reference;
@@ -180,8 +182,10 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
             store_counts(compare_hits(rays, reference_hits, hits, judge, tolerance), r);
           }
           log << "  " << label.name << " " << size << " " << std::left << std::setw(9) << kind << " "
-              << std::setw(20) << b.method << std::right << std::fixed << std::setprecision(1) << std::setw(10)
-              << r.trace_ms << " ms " << std::setprecision(2) << std::setw(8) << r.mrays_per_s() << " Mrays/s  "
+              << std::setw(20) << method << std::right << std::fixed << std::setprecision(1) << std::setw(10)
+              << r.trace_ms << " ms warm (setup " << std::setprecision(1) << r.setup_ms << "), cold " << r.cold_ms
+              << " (setup " << r.cold_setup_ms << ") " << std::setprecision(2) << std::setw(8) << r.mrays_per_s()
+              << " Mrays/s  "
               << r.rays << " rays, " << r.hits << " hits";
           if (!r.reference.empty()) {
             log << "; vs " << reference << ": " << r.mismatches << " mismatches, " << r.t_mismatches
@@ -189,9 +193,9 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
           }
           log << "\n";
           const uint64_t not_identical = r.t_ulp_differences + r.t_mismatches + r.ties + r.mismatches;
-          if (!r.reference.empty() && is_dacrt_method(b.method) && is_dacrt_method(reference) && not_identical > 0) {
+          if (!r.reference.empty() && is_dacrt_method(method) && is_dacrt_method(reference) && not_identical > 0) {
             ++run.dacrt_disagreements;
-            log << "!!!!!!!! WARNING: " << b.method << " and " << reference << " disagree on " << label.name << " "
+            log << "!!!!!!!! WARNING: " << method << " and " << reference << " disagree on " << label.name << " "
                 << size << " " << kind << ": " << r.mismatches + r.ties << " rays hit different triangles, "
                 << r.t_mismatches + r.t_ulp_differences << " the same triangle at a different t (of " << r.rays
                 << " rays). DACRT methods must agree exactly. !!!!!!!!\n";
@@ -200,13 +204,13 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
             const std::vector<uint32_t> origins = streams.origin_triangles(kind);
             const MismatchExplanation e = explain_mismatches(get_oracle(), rays, reference_hits, hits, &origins,
                                                              options.explain_mismatches, tolerance);
-            if (e.disagreements > 0) print_explanation(e, reference, b.method, 2, "    ", log);
+            if (e.disagreements > 0) print_explanation(e, reference, method, 2, "    ", log);
             r.explained = true;
             r.explained_disagreements = e.disagreements;
             r.explained_sample = e.sample.size();
             r.explained_counts = e.counts;
             if (csv.is_open()) {
-              write_explanation_csv(e, rays, label.name + "/" + std::to_string(size) + "/" + kind + "/" + b.method,
+              write_explanation_csv(e, rays, label.name + "/" + std::to_string(size) + "/" + kind + "/" + method,
                                     csv_header, csv);
               csv_header = false;
             }

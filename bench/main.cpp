@@ -11,6 +11,7 @@
 #include "bench_runner.h"
 #include "machine_info.h"
 #include "report_json.h"
+#include "report_profile.h"
 #include "report_table.h"
 
 int main(int argc, char** argv) {
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     const BenchRun run = run_benchmark(options, std::cerr);
     print_table(run.results, options.methods, std::cout);
     print_summary(run.results, options.methods, std::cout);
+    if (options.profile) print_profiles(run.results, std::cout);
     if (!options.json_path.empty()) {
       write_json_report(run.results, options, options.json_path);
       std::cerr << "wrote " << run.results.size() << " results to " << options.json_path << "\n";

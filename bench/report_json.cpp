@@ -5,8 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dacrt/kernels/kernel_table.h"
 #include "machine_info.h"
 #include "mismatch_explainer.h"
+#include "report_profile.h"
 
 namespace dacrt::bench {
 namespace {
@@ -25,9 +27,17 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
       {"threads", r.threads},
       {"rays", r.rays},
       {"build_ms", r.build_ms},
+      // Warm: the median of the --repeat calls after the first; cold: the first call on a fresh tracer.
       {"trace_ms", r.trace_ms},
+      {"warm_setup_ms", r.setup_ms},
+      {"warm_traverse_ms", r.traverse_ms},
+      {"warm_min_ms", r.warm_min_ms},
+      {"cold_ms", r.cold_ms},
+      {"cold_setup_ms", r.cold_setup_ms},
+      {"cold_traverse_ms", r.cold_traverse_ms},
       {"ray_box_tests", s.ray_box_tests},
       {"ray_triangle_tests", s.ray_triangle_tests},
+      {"ray_swaps", s.ray_swaps},
       {"nodes", s.nodes},
       {"skipped_filterings", s.skipped_filterings},
       {"leaves", s.leaves},
@@ -56,6 +66,7 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
       {"seed", options.seed},
       {"repeat", options.repeat},
   };
+  if (s.profile) j["profile"] = profile_json(*s.profile);
   if (r.explained) {
     nlohmann::json e{{"disagreements", r.explained_disagreements}, {"sample", r.explained_sample}};
     for (size_t c = 0; c < kDisagreementClasses; ++c) {
@@ -75,6 +86,8 @@ void write_json_report(const std::vector<BenchResult>& results, const BenchOptio
       {"cpu_model", machine.cpu_model},
       {"logical_cpus", machine.logical_cpus},
       {"isa", isa_name(options.isa)},
+      // The kernels the DACRT methods ran: --isa, or for auto the widest the CPU has and DACRT_MAX_ISA allows.
+      {"isa_used", kernels_for(options.isa).name},
       {"cpu_has_avx2", machine.has_avx2},
       {"cpu_has_avx512f", machine.has_avx512f},
   };

@@ -80,6 +80,17 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
       if (!a || !o) return "-";
       return format("%.1f / %.1f (%.2f)", a->trace_ms, o->trace_ms, a->trace_ms / o->trace_ms);
     });
+    add_column("cold afra / ours ms (speed-up)", [](const Row& row) -> std::string {
+      const BenchResult *a = row.get("afra"), *o = row.get("ours");
+      if (!a || !o) return "-";
+      return format("%.1f / %.1f (%.2f)", a->cold_ms, o->cold_ms, a->cold_ms / o->cold_ms);
+    });
+    // The share of each call that is not the traversal (the same work for both methods), warm and cold.
+    add_column("ours setup % warm / cold", [](const Row& row) -> std::string {
+      const BenchResult* o = row.get("ours");
+      if (!o || o->trace_ms <= 0 || o->cold_ms <= 0) return "-";
+      return format("%.1f / %.1f", 100.0 * o->setup_ms / o->trace_ms, 100.0 * o->cold_setup_ms / o->cold_ms);
+    });
   }
   for (const std::string& m : methods) {
     if (afra_and_ours && (m == "afra" || m == "ours")) continue;
@@ -88,10 +99,10 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
         const BenchResult* e = row.get("embree");
         return e ? format("%.1f + %.1f", e->build_ms, e->trace_ms) : "-";
       });
-    } else if (m.starts_with("ours-no-") && has(methods, "ours")) {
-      // An ablation's time relative to full `ours`: above 1 means the switched-off mechanism pays.
-      add_column(m + " ms (/ ours)", [m](const Row& row) -> std::string {
-        const BenchResult *r = row.get(m), *o = row.get("ours");
+    } else if (const std::string base = variant_base(m); !base.empty() && has(methods, base)) {
+      // A variant's time relative to its base method: above 1 means what the variant switches off pays.
+      add_column(m + " ms (/ " + base + ")", [m, base](const Row& row) -> std::string {
+        const BenchResult *r = row.get(m), *o = row.get(base);
         return r && o ? format("%.1f (%.2f)", r->trace_ms, r->trace_ms / o->trace_ms) : "-";
       });
     } else {
@@ -104,7 +115,7 @@ void print_table(const std::vector<BenchResult>& results, const std::vector<std:
   // Throughput of the main methods only; the ablations' columns above already relate their times to ours.
   std::vector<std::string> rate_methods;
   for (const std::string& m : methods) {
-    if (!m.starts_with("ours-no-")) rate_methods.push_back(m);
+    if (variant_base(m).empty()) rate_methods.push_back(m);
   }
   std::string mrays_header = "Mrays/s";
   for (size_t i = 0; i < rate_methods.size(); ++i) mrays_header += (i ? " / " : " ") + rate_methods[i];
@@ -192,14 +203,16 @@ void print_summary(const std::vector<BenchResult>& results, const std::vector<st
     out << "\n";
   }
   for (const std::string& m : methods) {
-    if (!m.starts_with("ours-no-")) continue;
+    const std::string base = variant_base(m);
+    if (base.empty()) continue;
     std::vector<double> ratios;
     for (const Row& row : rows) {
-      const BenchResult *r = row.get(m), *o = row.get("ours");
+      const BenchResult *r = row.get(m), *o = row.get(base);
       if (r && o && o->trace_ms > 0) ratios.push_back(r->trace_ms / o->trace_ms);
     }
     if (!ratios.empty()) {
-      out << format("ablation: median %s / ours time %.2f over %zu rows\n", m.c_str(), median(ratios), ratios.size());
+      out << format("ablation: median %s / %s time %.2f over %zu rows\n", m.c_str(), base.c_str(), median(ratios),
+                    ratios.size());
     }
   }
 }

@@ -29,3 +29,10 @@ target_compile_definitions(dacrt_tests PRIVATE
 
 # The service's tests are a binary of their own (tests/server/), so the engine suite builds without gRPC code.
 add_subdirectory(server)
+
+# scripts/seed_table.py (the README's measured tables): its table logic, with the standard library's Python.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME SeedTableScript COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/seed_table_test.py)
+  set_tests_properties(SeedTableScript PROPERTIES LABELS "scripts")
+endif()

@@ -10,6 +10,7 @@ add_library(dacrt_dacrt STATIC
   triangle_binning.cpp
   triangle_soup.cpp
   ray_partition.cpp
+  ray_filter.cpp
   kernels/kernel_dispatch.cpp
   kernels/kernels_scalar.cpp
 )

@@ -14,6 +14,13 @@ enum class RaySampling {
   first,    ///< the first N_s rays of the node
 };
 
+/// Where a filter gathers a child's rays within its parent's range.
+enum class ChildPlacement {
+  front,           ///< both children at the front (Áfra 2012)
+  second_at_back,  ///< the second child at the back, where the rays that missed the first child already lie
+  fewer_swaps,     ///< whichever end needs fewer record swaps, counted from the mask (so: a two-pass filter)
+};
+
 struct DacrtConfig {
   /// K: bins over the centroid bounds of the longest axis; K-1 candidate splits. Not given by the papers;
   /// reimplementations use 4-32 [D: 16].
@@ -51,12 +58,27 @@ struct DacrtConfig {
   /// false counts it for neither side [D, an option to measure].
   bool double_miss_counts_right = true;
 
+  // The shared recursion: both methods take these, so they change no method's decisions, only its speed.
+  /// Filter with one pass over each node's records: a block partition that classifies 64 records from each end
+  /// just before swapping them (ray_filter.h) [D, issue 9]. false: Áfra's two passes, classify the whole range
+  /// into a bit mask, then swap by it.
+  bool one_pass_filter = true;
+  /// Which end of the node's range a child's rays are gathered at (ray_filter.h) [D, issue 9].
+  ChildPlacement child_placement = ChildPlacement::second_at_back;
+
   /// Depth beyond which splits are object medians, so the recursion depth stays O(log |T|) on any input
   /// (all centroids equal, one huge triangle among tiny ones) [D].
   int median_split_depth = 48;
 
   /// Áfra 2012: binned SAH, first-ray order, always filter.
   static DacrtConfig afra() { return {}; }
+  /// The recursion as the papers describe it: two-pass filter, every child's rays at the front.
+  DacrtConfig with_paper_recursion() const {
+    DacrtConfig c = *this;
+    c.one_pass_filter = false;
+    c.child_placement = ChildPlacement::front;
+    return c;
+  }
   /// Nabata et al. 2013: all three ray-aware mechanisms.
   static DacrtConfig ours() {
     DacrtConfig c;

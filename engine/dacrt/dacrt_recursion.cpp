@@ -2,7 +2,8 @@
 
 #include "dacrt/conservative_box.h"
 #include "dacrt/node_split.h"
-#include "dacrt/ray_partition.h"
+#include "dacrt/phase_timer.h"
+#include "dacrt/ray_filter.h"
 
 namespace dacrt {
 namespace {
@@ -14,20 +15,51 @@ bool cancelled(const TraversalContext& ctx) {
 }
 
 void trace_leaf(TraversalContext& ctx, size_t ray_begin, size_t ray_count, const uint32_t* tri_ids,
-                size_t tri_count) {
+                size_t tri_count, uint32_t depth) {
+  PhaseTimer timer(ctx.profile, TracePhase::leaves, depth);
   ++ctx.stats.leaves;
-  ctx.stats.ray_triangle_tests += uint64_t(ray_count) * uint64_t(tri_count);
+  const uint64_t tests = uint64_t(ray_count) * uint64_t(tri_count);
+  ctx.stats.ray_triangle_tests += tests;
+  timer.count(tests);
   const auto leaf = ctx.any_hit ? ctx.kernels.leaf_any : ctx.kernels.leaf_closest;
   leaf(ctx.rays, ctx.soup.vertices.data(), ray_begin, ray_count, tri_ids, tri_count);
 }
 
-/// Filters the node's rays into the child's box: the rays that meet it move to the front of the node's range.
-size_t filter_into(TraversalContext& ctx, const BBox3f& box, size_t ray_begin, size_t ray_count) {
+/// Filters the node's rays into the child's box: the rays that meet it move to one end of the node's range.
+FilterResult filter_into(TraversalContext& ctx, const BBox3f& box, size_t ray_begin, size_t ray_count,
+                         FilterSide side, uint32_t depth) {
   ctx.stats.ray_box_tests += ray_count;
-  const size_t inside = ctx.kernels.classify_rays(ctx.rays, padded_box(box, ctx.absolute_padding), ray_begin,
-                                                  ray_count, ctx.inside_bits);
-  if (inside == 0 || inside == ray_count) return inside;
-  return partition_rays(ctx.rays, ray_begin, ray_count, ctx.inside_bits);
+  const FilterBox padded = padded_box(box, ctx.absolute_padding);
+  if (ctx.config.one_pass_filter && side != FilterSide::fewer_swaps) {
+    PhaseTimer timer(ctx.profile, TracePhase::fused_filter, depth);
+    const FilterResult r = filter_rays(ctx.kernels, ctx.rays, padded, ray_begin, ray_count, side, true,
+                                       ctx.inside_bits);
+    ctx.stats.ray_swaps += r.swaps;
+    timer.count(ray_count, r.swaps);
+    return r;
+  }
+  // Two passes, each timed on its own: classify into the mask, then swap by it.
+  size_t inside = 0;
+  {
+    PhaseTimer timer(ctx.profile, TracePhase::classification, depth);
+    inside = ctx.kernels.classify_rays(ctx.rays, padded, ray_begin, ray_count, ctx.inside_bits);
+    timer.count(ray_count);
+  }
+  PhaseTimer partition_timer(ctx.profile, TracePhase::partition, depth);
+  const FilterResult r = partition_by_mask(ctx.rays, ray_begin, ray_count, side, inside, ctx.inside_bits);
+  ctx.stats.ray_swaps += r.swaps;
+  partition_timer.count(r.swaps, r.swaps);
+  return r;
+}
+
+/// Where the child visited `visit`-th (0 or 1) gathers its rays (DacrtConfig::child_placement).
+FilterSide child_side(const DacrtConfig& config, int visit) {
+  switch (config.child_placement) {
+    case ChildPlacement::front: return FilterSide::front;
+    case ChildPlacement::second_at_back: return visit == 1 ? FilterSide::back : FilterSide::front;
+    case ChildPlacement::fewer_swaps: return FilterSide::fewer_swaps;
+  }
+  return FilterSide::front;
 }
 
 }  // namespace
@@ -38,7 +70,7 @@ void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint3
   ++ctx.stats.nodes;
   if (depth > ctx.stats.max_depth) ctx.stats.max_depth = depth;
   if (ray_count < size_t(ctx.config.leaf_max_rays) || tri_count < size_t(ctx.config.leaf_max_triangles)) {
-    trace_leaf(ctx, ray_begin, ray_count, tri_ids, tri_count);
+    trace_leaf(ctx, ray_begin, ray_count, tri_ids, tri_count, depth);
     return;
   }
   const NodeSplit split = split_node(ctx, ray_begin, ray_count, tri_ids, tri_count, box, centroid_bounds, depth);
@@ -48,24 +80,26 @@ void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint3
     if (cancelled(ctx)) return;  // before the filter, which may cost millions of ray tests near the root
     const bool left = (visit == 0) == split.left_first;
     const ChildNode& child = left ? split.left : split.right;
-    // The child's rays are a prefix of the node's range: the first child's recursion only reorders within it,
-    // so the second child filters the node's full set again, now against thit shortened by the first.
-    size_t child_rays = ray_count;
+    // The child's rays are gathered at one end of the node's range: the first child's recursion only reorders
+    // within its part, so the second child filters the node's full set again, now against thit shortened by the
+    // first. The second gathers at the back, where the rays that missed the first child already lie, so that
+    // fewer of them move (DacrtConfig::child_placement).
+    FilterResult filtered{ray_count, 0, FilterSide::front};
     if (child.filter_rays) {
-      child_rays = filter_into(ctx, child.box, ray_begin, ray_count);
+      filtered = filter_into(ctx, child.box, ray_begin, ray_count, child_side(ctx.config, visit), depth);
     } else {
       ++ctx.stats.skipped_filterings;
     }
-    if (child_rays > 0) {
-      trace_node(ctx, ray_begin, child_rays, left ? left_tris : right_tris, child.triangle_count, child.box,
-                 child.centroid_bounds, depth + 1);
+    if (filtered.inside > 0) {
+      trace_node(ctx, filtered.first(ray_begin, ray_count), filtered.inside, left ? left_tris : right_tris,
+                 child.triangle_count, child.box, child.centroid_bounds, depth + 1);
     }
   }
 }
 
 void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids) {
   if (cancelled(ctx)) return;
-  const size_t root_rays = filter_into(ctx, ctx.soup.scene_bounds, ray_begin, ray_count);
+  const size_t root_rays = filter_into(ctx, ctx.soup.scene_bounds, ray_begin, ray_count, FilterSide::front, 0).inside;
   if (root_rays > 0) {
     trace_node(ctx, ray_begin, root_rays, tri_ids, ctx.soup.hittable.size(), ctx.soup.scene_bounds, ctx.soup.centroid_bounds, 0);
   }

@@ -3,6 +3,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <x86intrin.h>
 
 #include <algorithm>
 #include <chrono>
@@ -42,7 +43,9 @@ void DacrtTracer::set_scene(const TriangleMesh& mesh) {
 TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) {
   const auto start = Clock::now();
   TraceStats stats = trace(rays, false);
+  const auto write_start = Clock::now();
   prepared_.write_hits(hits, options_.threads, cancel_flag());
+  stats.setup_ms += ms_since(write_start);
   stats.trace_ms = ms_since(start);
   return stats;
 }
@@ -50,7 +53,9 @@ TraceStats DacrtTracer::trace_closest(const RayStream& rays, HitStream& hits) {
 TraceStats DacrtTracer::trace_any(const RayStream& rays, OcclusionStream& occluded) {
   const auto start = Clock::now();
   TraceStats stats = trace(rays, true);
+  const auto write_start = Clock::now();
   prepared_.write_occlusion(occluded, options_.threads, cancel_flag());
+  stats.setup_ms += ms_since(write_start);
   stats.trace_ms = ms_since(start);
   return stats;
 }
@@ -77,6 +82,7 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   const size_t chunks = threads == 1 ? 1 : std::max<size_t>(1, std::min(n / 64, size_t(threads) * size_t(options_.chunks_per_thread)));
   inside_bits_.resize(n / 64 + chunks + 1);
   const auto traverse_start = Clock::now();
+  const uint64_t traverse_start_tsc = __rdtsc();
   std::mutex stats_mutex;
   tbb::enumerable_thread_specific<std::vector<uint32_t>> tri_ids_per_thread;
   auto run_chunk = [&](size_t chunk) {
@@ -87,6 +93,10 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
     auto ctx = std::make_unique<TraversalContext>(TraversalContext{kernels_, options_.dacrt, soup_,
                                                                    prepared_.arrays(), inside_bits_.data() + begin / 64,
                                                                    absolute_padding, any_hit, cancel_flag(), {}, {}});
+    if (options_.profile) {
+      ctx->stats.profile = std::make_shared<TraceProfile>();
+      ctx->profile = ctx->stats.profile.get();
+    }
     trace_chunk(*ctx, begin, end - begin, tri_ids.data());
     std::lock_guard lock(stats_mutex);
     stats.merge_counters(ctx->stats);
@@ -101,6 +111,9 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   }
   stats.rays = n;
   stats.traverse_ms = ms_since(traverse_start);
+  if (stats.profile && stats.traverse_ms > 0) {
+    stats.profile->cycles_per_ms = double(__rdtsc() - traverse_start_tsc) / stats.traverse_ms;
+  }
   return stats;
 }
 

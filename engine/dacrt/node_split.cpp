@@ -1,8 +1,10 @@
 #include "dacrt/node_split.h"
 
 #include <cstring>
+#include <optional>
 
 #include "dacrt/filter_skipping.h"
+#include "dacrt/phase_timer.h"
 #include "dacrt/ray_sampled_split_cost.h"
 #include "dacrt/ray_sampler.h"
 #include "dacrt/sah_split_cost.h"
@@ -29,6 +31,36 @@ float direction_on_axis(const RayArrays& rays, size_t record, int axis) {
   return axis == 0 ? rays.ix[record] : (axis == 1 ? rays.iy[record] : rays.iz[record]);
 }
 
+/// What TraceProfile records about a sampled node's decisions: the chosen children's alphas, and where the
+/// samples made another choice than Áfra's rules would.
+void profile_sampled_decisions(TraversalContext& ctx, const SplitCandidates& candidates, const CandidateCounts* counts,
+                               int sample_count, int j, const NodeSplit& split, const Binning& binning,
+                               size_t ray_begin, size_t ray_count, float area) {
+  TraceProfile& p = *ctx.profile;
+  const DacrtConfig& config = ctx.config;
+  p.count_alpha(float(counts[j].hits_left) / float(sample_count));
+  p.count_alpha(float(counts[j].hits_right) / float(sample_count));
+  if (config.ray_sampled_split_cost) {
+    ++p.sampled_splits;
+    const int sah = cheapest_sah_split(candidates, area, config);
+    if (sah != j) {
+      ++p.splits_unlike_sah;
+      const float saved = ray_sampled_split_cost(candidates, counts[sah], sah, sample_count, config) -
+                          ray_sampled_split_cost(candidates, counts[j], j, sample_count, config);
+      p.predicted_tests_saved += double(saved) * double(ray_count);
+    }
+  }
+  if (config.sampled_traversal_order) {
+    ++p.sampled_orders;
+    const bool first_ray = first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_begin, binning.axis));
+    if (first_ray != split.left_first) ++p.orders_unlike_first_ray;
+  }
+  if (config.skip_filtering) {
+    p.skip_decisions += 2;
+    p.skips += uint64_t(!split.left.filter_rays) + uint64_t(!split.right.filter_rays);
+  }
+}
+
 }  // namespace
 
 NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids,
@@ -37,6 +69,8 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   NodeSplit split;
   Binning binning;
   SplitCandidates candidates;
+  std::optional<PhaseTimer> binning_timer(std::in_place, ctx.profile, TracePhase::binning, depth);
+  binning_timer->count(tri_count);
   const bool binned = depth < uint32_t(config.median_split_depth) &&
                       bin_triangles(ctx.soup, tri_ids, tri_count, centroid_bounds, config.bin_count, binning,
                                     candidates);
@@ -56,6 +90,8 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   CandidateCounts counts[kMaxBins];
   int sample_count = 0;
   if (sampled) {
+    binning_timer.reset();
+    PhaseTimer sampling_timer(ctx.profile, TracePhase::sampling, depth);
     sample_rays(ctx.rays, ray_begin, ray_count, config.sample_count, config.sampling,
                 node_key(ray_count, tri_count, box, depth), ctx.samples);
     sample_count = ctx.samples.count;
@@ -71,7 +107,9 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
     ctx.stats.sampled_rays += uint64_t(sample_count);
     ctx.stats.sample_box_tests += tests;
     ctx.stats.ray_box_tests += tests;
+    sampling_timer.count(tests);
   }
+  if (!binning_timer) binning_timer.emplace(ctx.profile, TracePhase::binning, depth);
 
   const float area = box.surface_area();
   const int j = (config.ray_sampled_split_cost && sampled)  // mechanism 1
@@ -88,6 +126,8 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
     split.right.filter_rays =
         !should_skip_filtering(alpha_right, skip_alpha_threshold(candidates.right_count[j], config));
   }
+  if (ctx.profile && sampled) profile_sampled_decisions(ctx, candidates, counts, sample_count, j, split, binning,
+                                                        ray_begin, ray_count, area);
 
   const size_t left_count = partition_triangles(ctx.soup, binning, candidates.last_left_bin[j], tri_ids, tri_count);
   split.left.box = candidates.left_box[j];

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <string>
@@ -37,6 +38,25 @@ void for_blocks(size_t n, int threads, const std::atomic<bool>* cancel, const Bo
                       [&](const tbb::blocked_range<size_t>& r) { run(r.begin(), r.end()); });
   });
 }
+void reciprocals(const float* d, float* out, size_t n) {
+  for (size_t i = 0; i < n; ++i) out[i] = 1.f / d[i];
+}
+
+/// Whether rays [begin, end) are all valid: finite origins, directions and tmin, a non-zero direction,
+/// 0 <= tmin <= tmax. Branch-free over the block; the caller finds the first bad ray when it is not.
+bool block_is_valid(const RayStream& rays, size_t begin, size_t end) {
+  int bad = 0;
+  for (size_t i = begin; i < end; ++i) {
+    const float ox = rays.ox[i], oy = rays.oy[i], oz = rays.oz[i];
+    const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i], tmin = rays.tmin[i], tmax = rays.tmax[i];
+    // x - x is 0 for a finite x and NaN for inf or NaN (fmax-based maxima would skip a NaN).
+    const float finite = (ox - ox) + (oy - oy) + (oz - oz) + (dx - dx) + (dy - dy) + (dz - dz) + (tmin - tmin);
+    bad |= int(finite != 0.f) | int(dx == 0.f && dy == 0.f && dz == 0.f) | int(!(tmin >= 0.f)) |
+           int(!(tmax >= tmin));
+  }
+  return bad == 0;
+}
+
 }  // namespace
 
 void PreparedRays::prepare(const RayStream& rays, int threads, const std::atomic<bool>* cancel) {
@@ -69,31 +89,32 @@ void PreparedRays::prepare(const RayStream& rays, int threads, const std::atomic
   std::mutex mutex;
   max_abs_origin_ = 0.f;
   bool any_bad = false;
-  // Validation rides along with the copy (one pass, on every thread); a bad ray sends us to validate_rays,
-  // which finds the first one and throws with its index.
+  // Validation rides along with the copy (one pass over each block, on every thread); a bad ray sends us to
+  // validate_rays, which finds the first one and throws with its index. Each loop below does one thing over one
+  // block, so that the compiler vectorises it (a single loop doing all of it did not: setup was 15 ns a ray).
   for_blocks(n, threads, cancel, [&](size_t begin, size_t end) {
+    const size_t count = end - begin;
+    std::memcpy(r.ox + begin, rays.ox.data() + begin, count * sizeof(float));
+    std::memcpy(r.oy + begin, rays.oy.data() + begin, count * sizeof(float));
+    std::memcpy(r.oz + begin, rays.oz.data() + begin, count * sizeof(float));
+    std::memcpy(r.tmin + begin, rays.tmin.data() + begin, count * sizeof(float));
+    std::memcpy(r.thit + begin, rays.tmax.data() + begin, count * sizeof(float));
+    // Plain IEEE reciprocals: +-0 (and denormals) give +-inf, which the slab test (kernels_impl.h) multiplies
+    // only by offsets it has made non-zero, and which the watertight shear turns into an exact 0.
+    reciprocals(rays.dx.data() + begin, r.ix + begin, count);
+    reciprocals(rays.dy.data() + begin, r.iy + begin, count);
+    reciprocals(rays.dz.data() + begin, r.iz + begin, count);
+    for (size_t i = begin; i < end; ++i) r.prim[i] = HitStream::kNoHit;
+    for (size_t i = begin; i < end; ++i) r.ray[i] = static_cast<uint32_t>(i);
     float local_max = 0.f;
-    bool bad = false;
-    for (size_t i = begin; i < end; ++i) {
-      const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
-      r.ox[i] = rays.ox[i]; r.oy[i] = rays.oy[i]; r.oz[i] = rays.oz[i];
-      // Plain IEEE reciprocals: +-0 (and denormals) give +-inf, which the slab test (kernels_impl.h) multiplies
-      // only by offsets it has made non-zero, and which the watertight shear turns into an exact 0.
-      r.ix[i] = 1.f / dx;
-      r.iy[i] = 1.f / dy;
-      r.iz[i] = 1.f / dz;
-      r.tmin[i] = rays.tmin[i];
-      r.thit[i] = rays.tmax[i];
-      r.prim[i] = HitStream::kNoHit;
-      r.ray[i] = static_cast<uint32_t>(i);
-      const float origin_max = max_abs_component(rays.origin(i));
-      local_max = std::max(local_max, origin_max);
-      // x - x is 0 for a finite x and NaN for inf or NaN (fmax-based maxima would skip a NaN).
-      const float finite = (rays.ox[i] - rays.ox[i]) + (rays.oy[i] - rays.oy[i]) + (rays.oz[i] - rays.oz[i]) +
-                           (dx - dx) + (dy - dy) + (dz - dz) + (rays.tmin[i] - rays.tmin[i]);
-      bad |= finite != 0.f || (dx == 0.f && dy == 0.f && dz == 0.f) || !(rays.tmin[i] >= 0.f) ||
-             !(rays.tmax[i] >= rays.tmin[i]);
+    for (const std::vector<float>* origin : {&rays.ox, &rays.oy, &rays.oz}) {
+      const float* o = origin->data();
+      for (size_t i = begin; i < end; ++i) {
+        const float a = std::fabs(o[i]);
+        local_max = a > local_max ? a : local_max;
+      }
     }
+    const bool bad = !block_is_valid(rays, begin, end);
     std::lock_guard lock(mutex);
     max_abs_origin_ = std::max(max_abs_origin_, local_max);
     any_bad |= bad;

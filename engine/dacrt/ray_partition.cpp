@@ -1,18 +1,9 @@
 #include "dacrt/ray_partition.h"
 
-#include <utility>
+#include <algorithm>
 
 namespace dacrt {
 namespace {
-
-// One swap moves a whole 40-byte record. (Batching the pairs and swapping one array at a time measured 25%
-// slower on hall 1024^2 primary rays.)
-void swap_records(const RayArrays& r, size_t a, size_t b) {
-  std::swap(r.ox[a], r.ox[b]); std::swap(r.oy[a], r.oy[b]); std::swap(r.oz[a], r.oz[b]);
-  std::swap(r.ix[a], r.ix[b]); std::swap(r.iy[a], r.iy[b]); std::swap(r.iz[a], r.iz[b]);
-  std::swap(r.tmin[a], r.tmin[b]); std::swap(r.thit[a], r.thit[b]);
-  std::swap(r.prim[a], r.prim[b]); std::swap(r.ray[a], r.ray[b]);
-}
 
 /// The first index >= i and < end whose bit is clear, or end.
 size_t next_outside(const uint64_t* bits, size_t i, size_t end) {
@@ -41,12 +32,17 @@ size_t previous_inside_end(const uint64_t* bits, size_t j, size_t begin) {
 
 }  // namespace
 
-size_t partition_rays(const RayArrays& rays, size_t begin, size_t n, const uint64_t* inside) {
+size_t partition_rays(const RayArrays& rays, size_t begin, size_t n, const uint64_t* inside, uint64_t* swaps) {
   size_t i = 0, j = n;
+  uint64_t made = 0;
   for (;;) {
     i = next_outside(inside, i, j);
     j = previous_inside_end(inside, j, i);
-    if (i >= j) return i;
+    if (i >= j) {
+      if (swaps) *swaps += made;
+      return i;
+    }
+    ++made;
     swap_records(rays, begin + i, begin + j - 1);  // i is outside, j - 1 inside: exchange them
     ++i;
     --j;

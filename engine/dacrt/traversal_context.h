@@ -18,12 +18,13 @@ struct TraversalContext {
   const DacrtConfig& config;
   const TriangleSoup& soup;
   RayArrays rays;
-  uint64_t* inside_bits;     ///< one bit per ray of the chunk: classify_rays' output, partition_rays' input
+  uint64_t* inside_bits;     ///< one bit per ray of the chunk: the ray filter's mask (ray_filter.h)
   float absolute_padding;    ///< conservative_box.h: scale of the watertight test's tolerance
   bool any_hit;
   const std::atomic<bool>* cancel;  ///< Tracer::set_cancel_flag's flag, or nullptr; polled by every node
   TraceStats stats;
   SampleRays samples;
+  TraceProfile* profile = nullptr;  ///< stats.profile when TracerOptions::profile, else null (phase_timer.h)
 };
 
 }  // namespace dacrt

@@ -23,6 +23,8 @@ struct TracerOptions {
   int threads = 1;              ///< 1 gives the seed paper's setting: one recursion over the whole stream
   int chunks_per_thread = 4;    ///< with threads > 1, the stream is cut into threads*chunks_per_thread pieces [D]
   KernelIsa isa = KernelIsa::automatic;
+  /// DACRT only: time each phase of the recursion into TraceStats::profile (trace_profile.h).
+  bool profile = false;
 };
 
 class Tracer {

@@ -1,6 +1,7 @@
-// Every DACRT method, and `ours` with each mechanism switched off alone, returns exactly the brute-force answer
-// (same hit/miss, same triangle, same t) on seeded scenes and three kinds of ray streams: about 700K distinct rays, each traced
-// by seven method variants.
+// Every DACRT method, `ours` with each mechanism switched off alone, and both methods with each variant of the
+// shared recursion (two-pass filter, every child at the front, the end with fewer swaps, the papers' recursion)
+// return exactly the brute-force answer (same hit/miss, same triangle, same t) on seeded scenes and three kinds of
+// ray streams: about 700K distinct rays, each traced by thirteen method variants.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,19 @@ std::vector<MethodCase> method_cases() {
   DacrtConfig neither = DacrtConfig::ours();
   neither.double_miss_counts_right = false;
   neither.sampling = RaySampling::random;
-  return {{"afra", "afra", DacrtConfig::afra(), false},
+  // The shared recursion's variants: they change where rays move, never which rays a child receives.
+  DacrtConfig afra_two_pass = DacrtConfig::afra(), ours_fewer = DacrtConfig::ours(), afra_fewer = DacrtConfig::afra();
+  afra_two_pass.one_pass_filter = false;
+  ours_fewer.child_placement = afra_fewer.child_placement = ChildPlacement::fewer_swaps;
+  DacrtConfig afra_front = DacrtConfig::afra();
+  afra_front.child_placement = ChildPlacement::front;
+  return {{"afra_paper_recursion", "afra", DacrtConfig::afra().with_paper_recursion(), true},
+          {"ours_paper_recursion", "ours", DacrtConfig::ours().with_paper_recursion(), true},
+          {"afra_two_pass_filter", "afra", afra_two_pass, true},
+          {"afra_children_at_the_front", "afra", afra_front, true},
+          {"afra_fewer_swaps", "afra", afra_fewer, true},
+          {"ours_fewer_swaps", "ours", ours_fewer, true},
+          {"afra", "afra", DacrtConfig::afra(), false},
           {"ours", "ours", DacrtConfig::ours(), false},
           {"ours_without_sampled_split_cost", "ours", no_split, true},
           {"ours_without_sampled_order", "ours", no_order, true},

@@ -1,0 +1,85 @@
+#include "report_profile.h"
+
+#include <cstdio>
+#include <string>
+
+namespace dacrt::bench {
+namespace {
+
+std::string band_label(int band) {
+  const int lo = band * 4;
+  return band + 1 == kDepthBands ? std::to_string(lo) + "+" : std::to_string(lo) + "-" + std::to_string(lo + 3);
+}
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+}  // namespace
+
+nlohmann::json profile_json(const TraceProfile& p) {
+  nlohmann::json phases = nlohmann::json::object();
+  for (int ph = 0; ph < kTracePhases; ++ph) {
+    const PhaseCounter total = p.total(TracePhase(ph));
+    if (total.calls == 0) continue;
+    nlohmann::json by_depth = nlohmann::json::array();
+    for (int b = 0; b < kDepthBands; ++b) by_depth.push_back(p.ms(p.phases[ph][b].cycles));
+    const double ms = p.ms(total.cycles);
+    phases[std::string(trace_phase_name(TracePhase(ph)))] = {
+        {"ms", ms}, {"calls", total.calls}, {"items", total.items}, {"swaps", total.swaps},
+        {"ns_per_item", total.items ? ms * 1e6 / double(total.items) : 0.0}, {"by_depth_ms", by_depth}};
+  }
+  nlohmann::json bands = nlohmann::json::array();
+  for (int b = 0; b < kDepthBands; ++b) bands.push_back(band_label(b));
+  return {{"phases", phases},
+          {"depth_bands", bands},
+          {"alpha_histogram", p.alpha_histogram},
+          {"sampled_splits", p.sampled_splits},
+          {"splits_unlike_sah", p.splits_unlike_sah},
+          {"predicted_triangle_tests_saved", p.predicted_tests_saved},
+          {"sampled_orders", p.sampled_orders},
+          {"orders_unlike_first_ray", p.orders_unlike_first_ray},
+          {"skip_decisions", p.skip_decisions},
+          {"skips", p.skips}};
+}
+
+void print_profiles(const std::vector<BenchResult>& results, std::ostream& out) {
+  for (const BenchResult& r : results) {
+    if (!r.stats.profile) continue;
+    const TraceProfile& p = *r.stats.profile;
+    out << "\nprofile " << r.scene << " " << r.size << "^2 " << r.kind << " " << r.method << ": traverse "
+        << fixed(r.stats.traverse_ms, 1) << " ms, setup " << fixed(r.stats.setup_ms, 1) << " ms (one run)\n";
+    std::string header = "  phase              ms      %       calls           items   ns/item  swaps";
+    out << header << "  | ms by depth";
+    for (int b = 0; b < kDepthBands; ++b) out << "  " << band_label(b);
+    out << "\n";
+    double total_ms = 0;
+    for (int ph = 0; ph < kTracePhases; ++ph) total_ms += p.ms(p.total(TracePhase(ph)).cycles);
+    for (int ph = 0; ph < kTracePhases; ++ph) {
+      const PhaseCounter t = p.total(TracePhase(ph));
+      if (t.calls == 0) continue;
+      const double ms = p.ms(t.cycles);
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-15s %8.1f %6.1f %11llu %15llu %9.2f %6s", trace_phase_name(TracePhase(ph)).data(),
+                    ms, total_ms > 0 ? 100.0 * ms / total_ms : 0.0, (unsigned long long)t.calls,
+                    (unsigned long long)t.items, t.items ? ms * 1e6 / double(t.items) : 0.0,
+                    t.swaps ? (fixed(double(t.swaps) / 1e6, 1) + "M").c_str() : "-");
+      out << line << "  |";
+      for (int b = 0; b < kDepthBands; ++b) out << " " << fixed(p.ms(p.phases[ph][b].cycles), 0);
+      out << "\n";
+    }
+    out << "  (timed phases sum to " << fixed(total_ms, 1) << " ms; the rest of the traversal is recursion overhead)\n";
+    if (p.sampled_splits + p.sampled_orders + p.skip_decisions > 0) {
+      out << "  sampled children alpha (0.1 bins):";
+      for (uint64_t c : p.alpha_histogram) out << " " << c;
+      out << "\n  split unlike SAH at " << p.splits_unlike_sah << " of " << p.sampled_splits
+          << " sampled nodes (predicted to save " << fixed(p.predicted_tests_saved / 1e6, 1)
+          << "M ray/triangle tests); order unlike the first ray's at " << p.orders_unlike_first_ray << " of "
+          << p.sampled_orders << "; filters skipped " << p.skips << " of " << p.skip_decisions << "\n";
+    }
+  }
+}
+
+}  // namespace dacrt::bench
