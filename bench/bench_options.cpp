@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bench_methods.h"
+#include "dacrt/kernels/kernel_table.h"
 #include "scene_naming.h"
 
 namespace dacrt::bench {
@@ -23,6 +24,18 @@ Int parse_integer(const std::string& option, const std::string& text, Int lo, In
     throw std::invalid_argument(option + ": " + text + " is out of range [" + std::to_string(lo) + ", " +
                                 std::to_string(hi) + "]");
   }
+  return value;
+}
+
+/// A number in [0, 1].
+float parse_fraction(const std::string& option, const std::string& text) {
+  float value = 0.f;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw std::invalid_argument(option + ": '" + text + "' is not a number");
+  }
+  if (!(value >= 0.f && value <= 1.f)) throw std::invalid_argument(option + ": " + text + " is not in [0, 1]");
   return value;
 }
 
@@ -69,6 +82,7 @@ std::string bench_usage() {
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
       "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
+      "                   [--skip-alpha A] [--sampling-min-rays N] [--sampling-saving F] [--samples N_s]\n"
       "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F] [--profile]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
@@ -93,6 +107,9 @@ std::string bench_usage() {
       "  --isa I      SIMD kernels of the DACRT methods (default auto)\n"
       "  --bins K, --leaf-rays N, --leaf-triangles N\n"
       "               DACRT parameters shared by afra and ours (defaults 16, 8, 8: see dacrt_config.h)\n"
+      "  --skip-alpha A, --sampling-min-rays N, --sampling-saving F, --samples N_s\n"
+      "               ours' parameters (defaults 0.5, 1000, 0.15, 100: Nabata eq. 6 and §4.1; F: a node\n"
+      "               samples only where F of the box tests below it repay the sampling, 0: never asks)\n"
       "  --chunks-per-thread N  with --threads > 1, the DACRT stream is cut into threads * N pieces\n"
       "  --double-miss M  where ours counts a sample that misses both candidate boxes: right (Nabata et al.\n"
       "               Algorithm 2, default) or neither\n"
@@ -197,6 +214,14 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
     } else if (option == "--explain-csv") {
       o.explain_csv_path = take_value();
       if (o.explain_csv_path.empty()) throw std::invalid_argument("--explain-csv: empty file name");
+    } else if (option == "--skip-alpha") {
+      o.dacrt.skip_alpha_threshold = parse_fraction(option, take_value());
+    } else if (option == "--sampling-min-rays") {
+      o.dacrt.sampling_min_rays = parse_integer(option, take_value(), 1, 1 << 30);
+    } else if (option == "--sampling-saving") {
+      o.dacrt.sampling_expected_saving = parse_fraction(option, take_value());
+    } else if (option == "--samples") {
+      o.dacrt.sample_count = parse_integer(option, take_value(), 1, kMaxSamples);
     } else if (option == "--bins") {
       o.dacrt.bin_count = parse_integer(option, take_value(), 2, 64);
     } else if (option == "--leaf-rays") {

@@ -47,6 +47,9 @@ struct DacrtConfig {
   int sample_count = 100;
   /// Nodes with fewer rays take Áfra's step (SAH, first-ray order, always filter) (Nabata §4.1: 1000).
   int sampling_min_rays = 1000;
+  /// A node with enough rays samples only where this fraction of the box tests below it would repay the
+  /// sampling's own tests (sampling_decision.h) [D, issue 9]; 0: the seed's rule alone (sampling_min_rays).
+  float sampling_expected_saving = 0.15f;
   /// 1 - C_bv / (C_child N_child), ~0.5 for a box node (Nabata eqs. 5-6).
   float skip_alpha_threshold = 0.5f;
   /// C_bv and C_tri, the costs of one ray/box and one ray/triangle test in our kernels, for eq. 5 at children
@@ -54,6 +57,9 @@ struct DacrtConfig {
   float box_test_cost = 1.f;
   float triangle_test_cost = 2.f;
   RaySampling sampling = RaySampling::strided;
+  /// Mechanism 2 as our variant (traversal_order.h): the order from the samples that meet both children only,
+  /// ties to the first ray's side [D, issue 9]. false: Nabata Algorithm 2's n_L > n_R, as published.
+  bool order_from_rays_meeting_both = true;
   /// Nabata Algorithm 2 counts a sample that misses both candidate boxes toward n_R (inf < inf is false).
   /// false counts it for neither side [D, an option to measure].
   bool double_miss_counts_right = true;
@@ -61,10 +67,11 @@ struct DacrtConfig {
   // The shared recursion: both methods take these, so they change no method's decisions, only its speed.
   /// Filter with one pass over each node's records: a block partition that classifies 64 records from each end
   /// just before swapping them (ray_filter.h) [D, issue 9]. false: Áfra's two passes, classify the whole range
-  /// into a bit mask, then swap by it.
+  /// into a bit mask, then swap by it. Taken where the end is fixed (the root, and the `front` and
+  /// `second_at_back` placements); `fewer_swaps` needs the whole mask first and always takes two passes.
   bool one_pass_filter = true;
   /// Which end of the node's range a child's rays are gathered at (ray_filter.h) [D, issue 9].
-  ChildPlacement child_placement = ChildPlacement::second_at_back;
+  ChildPlacement child_placement = ChildPlacement::fewer_swaps;
 
   /// Depth beyond which splits are object medians, so the recursion depth stays O(log |T|) on any input
   /// (all centroids equal, one huge triangle among tiny ones) [D].
@@ -72,11 +79,15 @@ struct DacrtConfig {
 
   /// Áfra 2012: binned SAH, first-ray order, always filter.
   static DacrtConfig afra() { return {}; }
-  /// The recursion as the papers describe it: two-pass filter, every child's rays at the front.
-  DacrtConfig with_paper_recursion() const {
+  /// The recursion and the mechanisms exactly as the papers describe them: two-pass filter, every child's rays
+  /// at the front, Algorithm 2's traversal order. (afra().as_published() is Áfra 2012, ours().as_published()
+  /// Nabata et al. 2013; the defaults are those plus the named improvements marked "issue 9" above.)
+  DacrtConfig as_published() const {
     DacrtConfig c = *this;
     c.one_pass_filter = false;
     c.child_placement = ChildPlacement::front;
+    c.order_from_rays_meeting_both = false;
+    c.sampling_expected_saving = 0.f;
     return c;
   }
   /// Nabata et al. 2013: all three ray-aware mechanisms.

@@ -8,6 +8,7 @@
 #include "dacrt/ray_sampled_split_cost.h"
 #include "dacrt/ray_sampler.h"
 #include "dacrt/sah_split_cost.h"
+#include "dacrt/sampling_decision.h"
 #include "dacrt/traversal_order.h"
 #include "dacrt/triangle_binning.h"
 
@@ -86,7 +87,7 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   }
 
   // Nabata et al. §4.1: nodes with enough rays decide from N_s sampled rays; the others take Áfra's step.
-  const bool sampled = config.any_sampling_mechanism() && ray_count >= size_t(config.sampling_min_rays);
+  const bool sampled = sampling_pays(ray_count, tri_count, candidates.count, config);
   CandidateCounts counts[kMaxBins];
   int sample_count = 0;
   if (sampled) {
@@ -115,9 +116,14 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   const int j = (config.ray_sampled_split_cost && sampled)  // mechanism 1
                     ? cheapest_ray_sampled_split(candidates, counts, sample_count, area, config)
                     : cheapest_sah_split(candidates, area, config);
-  split.left_first = (config.sampled_traversal_order && sampled)  // mechanism 2
-                         ? sampled_order_visits_left_first(counts[j])
-                         : first_ray_visits_left_first(direction_on_axis(ctx.rays, ray_begin, binning.axis));
+  const float first_ray_direction = direction_on_axis(ctx.rays, ray_begin, binning.axis);
+  if (config.sampled_traversal_order && sampled) {  // mechanism 2
+    split.left_first = config.order_from_rays_meeting_both
+                           ? order_from_samples_meeting_both(counts[j], first_ray_direction)
+                           : sampled_order_visits_left_first(counts[j]);
+  } else {
+    split.left_first = first_ray_visits_left_first(first_ray_direction);
+  }
   if (config.skip_filtering && sampled) {  // mechanism 3
     const float alpha_left = float(counts[j].hits_left) / float(sample_count);
     const float alpha_right = float(counts[j].hits_right) / float(sample_count);

@@ -38,11 +38,17 @@ Json dacrt_json(const DacrtConfig& c) {
       {"skip_filtering", c.skip_filtering},
       {"sample_count", c.sample_count},
       {"sampling_min_rays", c.sampling_min_rays},
+      {"sampling_expected_saving", c.sampling_expected_saving},
       {"skip_alpha_threshold", c.skip_alpha_threshold},
       {"box_test_cost", c.box_test_cost},
       {"triangle_test_cost", c.triangle_test_cost},
       {"sampling", sampling_name(c.sampling)},
       {"double_miss_counts_right", c.double_miss_counts_right},
+      {"order_from_rays_meeting_both", c.order_from_rays_meeting_both},
+      {"one_pass_filter", c.one_pass_filter},
+      {"child_placement", c.child_placement == ChildPlacement::front            ? "front"
+                          : c.child_placement == ChildPlacement::second_at_back ? "second_at_back"
+                                                                                : "fewer_swaps"},
       {"median_split_depth", c.median_split_depth},
   };
 }

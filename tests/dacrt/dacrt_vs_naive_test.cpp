@@ -35,8 +35,8 @@ std::vector<MethodCase> method_cases() {
   ours_fewer.child_placement = afra_fewer.child_placement = ChildPlacement::fewer_swaps;
   DacrtConfig afra_front = DacrtConfig::afra();
   afra_front.child_placement = ChildPlacement::front;
-  return {{"afra_paper_recursion", "afra", DacrtConfig::afra().with_paper_recursion(), true},
-          {"ours_paper_recursion", "ours", DacrtConfig::ours().with_paper_recursion(), true},
+  return {{"afra_paper_recursion", "afra", DacrtConfig::afra().as_published(), true},
+          {"ours_paper_recursion", "ours", DacrtConfig::ours().as_published(), true},
           {"afra_two_pass_filter", "afra", afra_two_pass, true},
           {"afra_children_at_the_front", "afra", afra_front, true},
           {"afra_fewer_swaps", "afra", afra_fewer, true},

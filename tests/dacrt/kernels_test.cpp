@@ -445,6 +445,8 @@ CandidateCounts scalar_counts(const SampleRays& s, const FilterBox& left, const 
     c.hits_right += hit_right;
     c.first_left += left_first;
     c.first_right += !left_first && (double_miss_counts_right || hit_left || hit_right);
+    c.both_left_first += hit_left && hit_right && entry_left < entry_right;
+    c.both_right_first += hit_left && hit_right && entry_right < entry_left;
   }
   return c;
 }
@@ -489,6 +491,8 @@ TEST_P(KernelIsaTest, CountSampleHitsMatchesAScalarRecount) {
         EXPECT_EQ(out[j].hits_right, expected.hits_right) << "candidate " << j;
         EXPECT_EQ(out[j].first_left, expected.first_left) << "candidate " << j;
         EXPECT_EQ(out[j].first_right, expected.first_right) << "candidate " << j;
+        EXPECT_EQ(out[j].both_left_first, expected.both_left_first) << "candidate " << j;
+        EXPECT_EQ(out[j].both_right_first, expected.both_right_first) << "candidate " << j;
       }
     }
   }

@@ -41,9 +41,11 @@ struct SampleRays {
 };
 
 /// Nabata et al. Algorithm 2, per candidate split j: how many samples hit V_L and V_R (c_L, c_R) and how many
-/// enter V_L first or V_R first (n_L, n_R).
+/// enter V_L first or V_R first (n_L, n_R); and, of the samples that meet both boxes, how many enter each first
+/// (the only rays whose hits the order lets cull the other child: DacrtConfig::order_from_rays_meeting_both).
 struct CandidateCounts {
   uint32_t hits_left = 0, hits_right = 0, first_left = 0, first_right = 0;
+  uint32_t both_left_first = 0, both_right_first = 0;
 };
 
 struct KernelTable {

@@ -191,6 +191,9 @@ struct KernelsFor {
         c.hits_right += __builtin_popcount(S::bits(hit_right));
         c.first_left += __builtin_popcount(S::bits(left_first));
         c.first_right += __builtin_popcount(S::bits(S::mandnot(counted, left_first)));
+        const M both = S::mand(hit_left, hit_right);
+        c.both_left_first += __builtin_popcount(S::bits(S::mand(both, S::lt(entry_left, entry_right))));
+        c.both_right_first += __builtin_popcount(S::bits(S::mand(both, S::lt(entry_right, entry_left))));
       }
       out[j] = c;
     }
