@@ -14,7 +14,7 @@ bool cancelled(const TraversalContext& ctx) {
   return ctx.cancel != nullptr && ctx.cancel->load(std::memory_order_relaxed);
 }
 
-void trace_leaf(TraversalContext& ctx, size_t ray_begin, size_t ray_count, const uint32_t* tri_ids,
+void trace_leaf(TraversalContext& ctx, size_t ray_begin, size_t ray_count, const TriangleRecord* tris,
                 size_t tri_count, uint32_t depth) {
   PhaseTimer timer(ctx.profile, TracePhase::leaves, depth);
   ++ctx.stats.leaves;
@@ -22,7 +22,7 @@ void trace_leaf(TraversalContext& ctx, size_t ray_begin, size_t ray_count, const
   ctx.stats.ray_triangle_tests += tests;
   timer.count(tests);
   const auto leaf = ctx.any_hit ? ctx.kernels.leaf_any : ctx.kernels.leaf_closest;
-  leaf(ctx.rays, ctx.soup.vertices.data(), ray_begin, ray_count, tri_ids, tri_count);
+  leaf(ctx.rays, ctx.soup.vertices.data(), ray_begin, ray_count, tris, tri_count);
 }
 
 /// Filters the node's rays into the child's box: the rays that meet it move to one end of the node's range.
@@ -64,18 +64,18 @@ FilterSide child_side(const DacrtConfig& config, int visit) {
 
 }  // namespace
 
-void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
+void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris, size_t tri_count,
                 const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth) {
   if (cancelled(ctx)) return;  // one load per node, against at least a leaf's worth of ray/triangle tests
   ++ctx.stats.nodes;
   if (depth > ctx.stats.max_depth) ctx.stats.max_depth = depth;
   if (ray_count < size_t(ctx.config.leaf_max_rays) || tri_count < size_t(ctx.config.leaf_max_triangles)) {
-    trace_leaf(ctx, ray_begin, ray_count, tri_ids, tri_count, depth);
+    trace_leaf(ctx, ray_begin, ray_count, tris, tri_count, depth);
     return;
   }
-  const NodeSplit split = split_node(ctx, ray_begin, ray_count, tri_ids, tri_count, box, centroid_bounds, depth);
-  uint32_t* left_tris = tri_ids;
-  uint32_t* right_tris = tri_ids + split.left.triangle_count;
+  const NodeSplit split = split_node(ctx, ray_begin, ray_count, tris, tri_count, box, centroid_bounds, depth);
+  TriangleRecord* left_tris = tris;
+  TriangleRecord* right_tris = tris + split.left.triangle_count;
   for (int visit = 0; visit < 2; ++visit) {
     if (cancelled(ctx)) return;  // before the filter, which may cost millions of ray tests near the root
     const bool left = (visit == 0) == split.left_first;
@@ -97,11 +97,11 @@ void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint3
   }
 }
 
-void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids) {
+void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris) {
   if (cancelled(ctx)) return;
   const size_t root_rays = filter_into(ctx, ctx.soup.scene_bounds, ray_begin, ray_count, FilterSide::front, 0).inside;
   if (root_rays > 0) {
-    trace_node(ctx, ray_begin, root_rays, tri_ids, ctx.soup.hittable.size(), ctx.soup.scene_bounds, ctx.soup.centroid_bounds, 0);
+    trace_node(ctx, ray_begin, root_rays, tris, ctx.soup.hittable.size(), ctx.soup.scene_bounds, ctx.soup.centroid_bounds, 0);
   }
 }
 

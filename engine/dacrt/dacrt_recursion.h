@@ -13,12 +13,12 @@
 namespace dacrt {
 
 /// Traces ray records [ray_begin, ray_begin + ray_count) (already filtered against, or passed down to, this
-/// node) against tri_ids[0, tri_count), whose exact bounds are `box`. Returns early, the records half traced,
+/// node) against tris[0, tri_count), whose exact bounds are `box`. Returns early, the records half traced,
 /// once ctx.cancel reads true.
-void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids, size_t tri_count,
+void trace_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris, size_t tri_count,
                 const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
 
 /// The whole recursion for one chunk of records: filters them against the scene box, then trace_node.
-void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids);
+void trace_chunk(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris);
 
 }  // namespace dacrt

@@ -84,12 +84,12 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   const auto traverse_start = Clock::now();
   const uint64_t traverse_start_tsc = __rdtsc();
   std::mutex stats_mutex;
-  tbb::enumerable_thread_specific<std::vector<uint32_t>> tri_ids_per_thread;
+  tbb::enumerable_thread_specific<std::vector<TriangleRecord>> tris_per_thread;
   auto run_chunk = [&](size_t chunk) {
     const size_t begin = chunk == 0 ? 0 : (n * chunk / chunks) / 64 * 64;
     const size_t end = chunk + 1 == chunks ? n : (n * (chunk + 1) / chunks) / 64 * 64;
-    std::vector<uint32_t>& tri_ids = tri_ids_per_thread.local();
-    tri_ids = soup_.hittable;
+    std::vector<TriangleRecord>& tris = tris_per_thread.local();
+    tris = soup_.hittable;
     auto ctx = std::make_unique<TraversalContext>(TraversalContext{kernels_, options_.dacrt, soup_,
                                                                    prepared_.arrays(), inside_bits_.data() + begin / 64,
                                                                    absolute_padding, any_hit, cancel_flag(), {}, {}});
@@ -97,7 +97,7 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
       ctx->stats.profile = std::make_shared<TraceProfile>();
       ctx->profile = ctx->stats.profile.get();
     }
-    trace_chunk(*ctx, begin, end - begin, tri_ids.data());
+    trace_chunk(*ctx, begin, end - begin, tris.data());
     std::lock_guard lock(stats_mutex);
     stats.merge_counters(ctx->stats);
   };

@@ -64,7 +64,7 @@ void profile_sampled_decisions(TraversalContext& ctx, const SplitCandidates& can
 
 }  // namespace
 
-NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids,
+NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris,
                      size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth) {
   const DacrtConfig& config = ctx.config;
   NodeSplit split;
@@ -73,12 +73,11 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   std::optional<PhaseTimer> binning_timer(std::in_place, ctx.profile, TracePhase::binning, depth);
   binning_timer->count(tri_count);
   const bool binned = depth < uint32_t(config.median_split_depth) &&
-                      bin_triangles(ctx.soup, tri_ids, tri_count, centroid_bounds, config.bin_count, binning,
-                                    candidates);
+                      bin_triangles(tris, tri_count, centroid_bounds, config.bin_count, binning, candidates);
   if (!binned) {
     // Centroids that binning cannot separate, or a recursion this deep: an object median keeps the depth bounded.
     const int axis = centroid_bounds.longest_axis();
-    const SplitBounds bounds = median_split(ctx.soup, axis, tri_ids, tri_count);
+    const SplitBounds bounds = median_split(axis, tris, tri_count);
     ++ctx.stats.median_fallbacks;
     split.left = {bounds.left_box, bounds.left_centroids, bounds.left_count, true};
     split.right = {bounds.right_box, bounds.right_centroids, tri_count - bounds.left_count, true};
@@ -135,7 +134,7 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   if (ctx.profile && sampled) profile_sampled_decisions(ctx, candidates, counts, sample_count, j, split, binning,
                                                         ray_begin, ray_count, area);
 
-  const size_t left_count = partition_triangles(ctx.soup, binning, candidates.last_left_bin[j], tri_ids, tri_count);
+  const size_t left_count = partition_triangles(binning, candidates.last_left_bin[j], tris, tri_count);
   split.left.box = candidates.left_box[j];
   split.left.centroid_bounds = candidates.left_centroids[j];
   split.left.triangle_count = left_count;

@@ -19,13 +19,13 @@ struct ChildNode {
 };
 
 struct NodeSplit {
-  ChildNode left, right;    ///< left holds tri_ids[0, left.triangle_count) after the call
+  ChildNode left, right;    ///< left holds tris[0, left.triangle_count) after the call
   bool left_first = true;
 };
 
-/// Chooses the split of the node's triangles tri_ids[0, tri_count), partitions them in place and decides the
+/// Chooses the split of the node's triangles tris[0, tri_count), partitions them in place and decides the
 /// order and the filtering of the two children.
-NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, uint32_t* tri_ids,
+NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, TriangleRecord* tris,
                      size_t tri_count, const BBox3f& box, const BBox3f& centroid_bounds, uint32_t depth);
 
 }  // namespace dacrt

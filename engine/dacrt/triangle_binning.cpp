@@ -4,8 +4,8 @@
 
 namespace dacrt {
 
-bool bin_triangles(const TriangleSoup& soup, const uint32_t* tri_ids, size_t n, const BBox3f& centroid_bounds,
-                   int bin_count, Binning& binning, SplitCandidates& candidates) {
+bool bin_triangles(const TriangleRecord* tris, size_t n, const BBox3f& centroid_bounds, int bin_count,
+                   Binning& binning, SplitCandidates& candidates) {
   const int axis = centroid_bounds.longest_axis();
   const float extent = centroid_bounds.hi[axis] - centroid_bounds.lo[axis];
   candidates.count = 0;
@@ -19,10 +19,10 @@ bool bin_triangles(const TriangleSoup& soup, const uint32_t* tri_ids, size_t n, 
   BBox3f bin_box[kMaxBins], bin_centroids[kMaxBins];
   uint32_t bin_size[kMaxBins] = {};
   for (size_t i = 0; i < n; ++i) {
-    const uint32_t tri = tri_ids[i];
-    const int b = binning.bin_of(soup.centroids[tri]);
-    bin_box[b].extend(soup.bounds[tri]);
-    bin_centroids[b].extend(soup.centroids[tri]);
+    const Vec3f centroid = tris[i].centroid();
+    const int b = binning.bin_of(centroid);
+    bin_box[b].extend(tris[i].bounds);
+    bin_centroids[b].extend(centroid);
     ++bin_size[b];
   }
   // Sweep from the right, then from the left, accumulating the exact child bounds of every candidate.
@@ -48,28 +48,26 @@ bool bin_triangles(const TriangleSoup& soup, const uint32_t* tri_ids, size_t n, 
   return candidates.count > 0;
 }
 
-size_t partition_triangles(const TriangleSoup& soup, const Binning& binning, int last_left_bin, uint32_t* tri_ids,
-                           size_t n) {
-  uint32_t* middle = std::partition(tri_ids, tri_ids + n, [&](uint32_t tri) {
-    return binning.bin_of(soup.centroids[tri]) <= last_left_bin;
+size_t partition_triangles(const Binning& binning, int last_left_bin, TriangleRecord* tris, size_t n) {
+  TriangleRecord* middle = std::partition(tris, tris + n, [&](const TriangleRecord& t) {
+    return binning.bin_of(t.centroid()) <= last_left_bin;
   });
-  return static_cast<size_t>(middle - tri_ids);
+  return static_cast<size_t>(middle - tris);
 }
 
-SplitBounds median_split(const TriangleSoup& soup, int axis, uint32_t* tri_ids, size_t n) {
+SplitBounds median_split(int axis, TriangleRecord* tris, size_t n) {
   SplitBounds out;
   out.left_count = n / 2;
   // Ties are broken by index so that the result does not depend on the order nth_element leaves behind.
-  std::nth_element(tri_ids, tri_ids + out.left_count, tri_ids + n, [&](uint32_t a, uint32_t b) {
-    const float ca = soup.centroids[a][axis], cb = soup.centroids[b][axis];
-    return ca < cb || (ca == cb && a < b);
+  std::nth_element(tris, tris + out.left_count, tris + n, [&](const TriangleRecord& a, const TriangleRecord& b) {
+    const float ca = a.centroid()[axis], cb = b.centroid()[axis];
+    return ca < cb || (ca == cb && a.id < b.id);
   });
   for (size_t i = 0; i < n; ++i) {
-    const uint32_t tri = tri_ids[i];
     BBox3f& box = i < out.left_count ? out.left_box : out.right_box;
     BBox3f& cbox = i < out.left_count ? out.left_centroids : out.right_centroids;
-    box.extend(soup.bounds[tri]);
-    cbox.extend(soup.centroids[tri]);
+    box.extend(tris[i].bounds);
+    cbox.extend(tris[i].centroid());
   }
   return out;
 }

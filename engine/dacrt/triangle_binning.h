@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "dacrt/triangle_soup.h"
+#include "dacrt/triangle_record.h"
 
 namespace dacrt {
 
@@ -31,14 +31,13 @@ struct SplitCandidates {
   uint32_t left_count[kMaxBins], right_count[kMaxBins];
 };
 
-/// Bins tri_ids[0, n) and sweeps the bins into candidates. Returns false when no candidate exists (the centroids
+/// Bins tris[0, n) and sweeps the bins into candidates. Returns false when no candidate exists (the centroids
 /// do not spread over two bins: all equal, or closer than float resolution).
-bool bin_triangles(const TriangleSoup& soup, const uint32_t* tri_ids, size_t n, const BBox3f& centroid_bounds,
-                   int bin_count, Binning& binning, SplitCandidates& candidates);
+bool bin_triangles(const TriangleRecord* tris, size_t n, const BBox3f& centroid_bounds, int bin_count,
+                   Binning& binning, SplitCandidates& candidates);
 
-/// Moves the triangles of bins [0, last_left_bin] to the front of tri_ids[0, n); returns their count.
-size_t partition_triangles(const TriangleSoup& soup, const Binning& binning, int last_left_bin, uint32_t* tri_ids,
-                           size_t n);
+/// Moves the triangles of bins [0, last_left_bin] to the front of tris[0, n); returns their count.
+size_t partition_triangles(const Binning& binning, int last_left_bin, TriangleRecord* tris, size_t n);
 
 /// The child boxes of a split that `median_split` or a caller computed by hand.
 struct SplitBounds {
@@ -48,6 +47,6 @@ struct SplitBounds {
 
 /// Object median along `axis`: the lower half of the centroids goes left. Always splits n >= 2 triangles into
 /// two non-empty halves, which bounds the depth where binning cannot (DacrtConfig::median_split_depth).
-SplitBounds median_split(const TriangleSoup& soup, int axis, uint32_t* tri_ids, size_t n);
+SplitBounds median_split(int axis, TriangleRecord* tris, size_t n);
 
 }  // namespace dacrt

@@ -12,8 +12,6 @@ TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh, const std::atomic
   TriangleSoup soup;
   const size_t n = mesh.triangle_count();
   soup.vertices.resize(9 * n);
-  soup.bounds.resize(n);
-  soup.centroids.resize(n);
   for (size_t i = 0; i < n; ++i) {
     if (i % 65536 == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
     BBox3f box;
@@ -24,12 +22,13 @@ TriangleSoup TriangleSoup::from_mesh(const TriangleMesh& mesh, const std::atomic
       soup.vertices[9 * i + 3 * c + 2] = p.z;
       box.extend(p);
     }
-    soup.bounds[i] = box;
-    soup.centroids[i] = box.center();
     if (is_degenerate_triangle(mesh.vertex(i, 0), mesh.vertex(i, 1), mesh.vertex(i, 2))) continue;
-    soup.hittable.push_back(static_cast<uint32_t>(i));
+    TriangleRecord record;
+    record.bounds = box;
+    record.id = static_cast<uint32_t>(i);
+    soup.hittable.push_back(record);
     soup.scene_bounds.extend(box);
-    soup.centroid_bounds.extend(soup.centroids[i]);
+    soup.centroid_bounds.extend(record.centroid());
   }
   return soup;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dacrt/triangle_record.h"
 #include "math/bbox.h"
 #include "scene/triangle_mesh.h"
 
@@ -14,16 +15,14 @@ namespace dacrt {
 
 struct TriangleSoup {
   std::vector<float> vertices;   ///< 9 per triangle: v0, v1, v2
-  std::vector<BBox3f> bounds;    ///< exact bounds of each triangle
-  std::vector<Vec3f> centroids;  ///< centre of each triangle's bounds
-  /// The triangles that can be hit, in index order. A degenerate triangle (zero area: its exact edge cross
-  /// product is 0) is left out: the watertight test alone can still accept one after its shear rounds, and a
-  /// triangle with no area has no surface to hit.
-  std::vector<uint32_t> hittable;
+  /// The triangles that can be hit, in index order, with their exact bounds (what each call copies and
+  /// partitions). A degenerate triangle (zero area: its exact edge cross product is 0) is left out: the watertight
+  /// test alone can still accept one after its shear rounds, and a triangle with no area has no surface to hit.
+  std::vector<TriangleRecord> hittable;
   BBox3f scene_bounds;     ///< of the hittable triangles
   BBox3f centroid_bounds;  ///< of the hittable triangles
 
-  size_t size() const { return bounds.size(); }
+  size_t size() const { return vertices.size() / 9; }
   /// `cancel` (Tracer::set_cancel_flag's flag, may be null) is polled every 65,536 triangles; once it is seen
   /// raised, the soup returned is incomplete and the caller discards it.
   static TriangleSoup from_mesh(const TriangleMesh& mesh, const std::atomic<bool>* cancel = nullptr);

@@ -28,7 +28,6 @@ void NaiveTracer::set_scene(const TriangleMesh& mesh) {
   TriangleSoup soup = TriangleSoup::from_mesh(mesh, cancel_flag());
   if (cancel_requested()) return;  // the soup may be incomplete: the previous scene stays
   soup_ = std::move(soup);
-  tri_ids_ = soup_.hittable;
   build_ms_ = ms_since(start);
 }
 
@@ -56,14 +55,14 @@ TraceStats NaiveTracer::trace(const RayStream& rays, bool any_hit) {
   auto run_block = [&](size_t b) {
     if (cancel_requested()) return;  // Tracer::set_cancel_flag: the remaining blocks are skipped
     const size_t begin = b * kRayBlock, count = std::min(n, begin + kRayBlock) - begin;
-    leaf(prepared_.arrays(), soup_.vertices.data(), begin, count, tri_ids_.data(), tri_ids_.size());
+    leaf(prepared_.arrays(), soup_.vertices.data(), begin, count, soup_.hittable.data(), soup_.hittable.size());
     rays_tested.fetch_add(count, std::memory_order_relaxed);
     blocks_run.fetch_add(1, std::memory_order_relaxed);
   };
   tbb::task_arena arena(options_.threads);
   arena.execute([&] { tbb::parallel_for(size_t(0), blocks, run_block); });
   stats.rays = n;
-  stats.ray_triangle_tests = rays_tested.load() * tri_ids_.size();
+  stats.ray_triangle_tests = rays_tested.load() * soup_.hittable.size();
   stats.leaves = blocks_run.load();
   stats.trace_ms = stats.traverse_ms = ms_since(start);
   return stats;

@@ -25,7 +25,7 @@ class NaiveTracer final : public Tracer {
   TracerOptions options_;
   const struct KernelTable& kernels_;
   TriangleSoup soup_;
-  std::vector<uint32_t> tri_ids_;
+
   double build_ms_ = 0;
   PreparedRays prepared_;
 };

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dacrt/triangle_record.h"
 #include "trace/tracer.h"
 
 namespace dacrt {
@@ -54,13 +55,13 @@ struct KernelTable {
   /// Tests the live segments [tmin, thit] of records [begin, begin + n) against the box and sets bit k of
   /// `inside` (64 per word, n bits) when record begin + k meets it. Returns how many do.
   size_t (*classify_rays)(const RayArrays&, const FilterBox&, size_t begin, size_t n, uint64_t* inside);
-  /// Brute force: records [begin, begin + n) against every triangle of tri_ids (9 floats each in `vertices`),
+  /// Brute force: records [begin, begin + n) against every triangle of tris (9 floats each in `vertices`),
   /// the watertight test of Woop, Benthin and Wald (JCGT 2013). Closest hit: smaller t wins, ties the lower index.
   void (*leaf_closest)(const RayArrays&, const float* vertices, size_t begin, size_t ray_count,
-                       const uint32_t* tri_ids, size_t tri_count);
+                       const TriangleRecord* tris, size_t tri_count);
   /// Any hit: the first accepted triangle marks the ray occluded.
   void (*leaf_any)(const RayArrays&, const float* vertices, size_t begin, size_t ray_count,
-                   const uint32_t* tri_ids, size_t tri_count);
+                   const TriangleRecord* tris, size_t tri_count);
   /// Nabata et al. Algorithm 2 for all samples against `candidate_count` pairs of boxes.
   void (*count_sample_hits)(const SampleRays&, const FilterBox* left, const FilterBox* right, int candidate_count,
                             bool double_miss_counts_right, CandidateCounts* out);

@@ -81,7 +81,7 @@ struct KernelsFor {
 
   template <bool AnyHit>
   static void leaf(const RayArrays& r, const float* vertices, size_t begin, size_t ray_count,
-                   const uint32_t* tri_ids, size_t tri_count) {
+                   const TriangleRecord* tris, size_t tri_count) {
     const F zero = S::broadcast(0.f);
     for (size_t g = 0; g < ray_count; g += W) {
       const int lanes = static_cast<int>(ray_count - g < size_t(W) ? ray_count - g : size_t(W));
@@ -108,7 +108,7 @@ struct KernelsFor {
       const F Sx = S::div(Iz, Ix), Sy = S::div(Iz, Iy), Sz = Iz;
 
       for (size_t j = 0; j < tri_count; ++j) {
-        const uint32_t tri = tri_ids[j];
+        const uint32_t tri = tris[j].id;
         const float* v = vertices + 9 * size_t(tri);
         // Vertices relative to the origin, permuted per lane, then sheared (Woop et al. §3, steps 1-3).
         F px[3], py[3], pz[3];
