@@ -79,7 +79,16 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
   // index array; the chunks share no ray record, so they share no write. Chunk bounds are multiples of 64 so
   // that each chunk owns whole words of the bit mask.
   const int threads = options_.threads;
-  const size_t chunks = threads == 1 ? 1 : std::max<size_t>(1, std::min(n / 64, size_t(threads) * size_t(options_.chunks_per_thread)));
+  // Each chunk partitions the whole triangle set again, level by level, whatever its ray count: a chunk must
+  // bring enough rays to pay for that, or a small stream (a renderer's late bounce: 978 rays cut into 15 chunks
+  // of 64, each binning 70K triangles) costs more on two threads than on one. So a chunk gets at least
+  // kChunkRaysPerTriangle rays per triangle [D, issue 9]; smaller streams are traced as one chunk.
+  constexpr size_t kChunkRaysPerTriangle = 2;
+  const size_t min_chunk_rays = std::max<size_t>(64, kChunkRaysPerTriangle * soup_.hittable.size());
+  size_t chunks = threads == 1 ? 1
+                               : std::max<size_t>(1, std::min(n / min_chunk_rays,
+                                                              size_t(threads) * size_t(options_.chunks_per_thread)));
+  if (chunks > size_t(threads)) chunks -= chunks % size_t(threads);  // whole rounds: no thread idles at the end
   inside_bits_.resize(n / 64 + chunks + 1);
   const auto traverse_start = Clock::now();
   const uint64_t traverse_start_tsc = __rdtsc();
