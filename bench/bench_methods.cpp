@@ -23,8 +23,6 @@ const std::vector<MethodVariant>& method_variants() {
        [](DacrtConfig& c) { c.sampling_expected_saving = 0.f; }},
       {"ours-algorithm-2-order", "ours", "ours with Nabata Algorithm 2's traversal order (n_L > n_R)",
        [](DacrtConfig& c) { c.order_from_rays_meeting_both = false; }},
-      {"afra-two-pass", "afra", "afra with the two-pass filter (classify all, then swap)",
-       [](DacrtConfig& c) { c.one_pass_filter = false; }},
       {"afra-all-front", "afra", "afra gathering the second child's rays at the front too",
        [](DacrtConfig& c) { c.child_placement = ChildPlacement::front; }},
       {"afra-fewer-swaps", "afra", "afra gathering each child's rays at the end that needs fewer swaps",
@@ -35,8 +33,6 @@ const std::vector<MethodVariant>& method_variants() {
        [](DacrtConfig& c) { c.child_placement = ChildPlacement::second_at_back; }},
       {"afra-second-at-back", "afra", "afra gathering only the second child's rays at the back",
        [](DacrtConfig& c) { c.child_placement = ChildPlacement::second_at_back; }},
-      {"ours-two-pass", "ours", "ours with the two-pass filter (classify all, then swap)",
-       [](DacrtConfig& c) { c.one_pass_filter = false; }},
       {"ours-neither", "ours", "ours counting a sample that misses both candidates for neither child",
        [](DacrtConfig& c) { c.double_miss_counts_right = false; }},
   };
@@ -65,7 +61,8 @@ const std::vector<std::string>& ablation_method_names() {
 }
 
 const std::vector<std::string>& recursion_ablation_method_names() {
-  static const std::vector<std::string> names{"afra-paper", "ours-paper", "afra-two-pass", "afra-all-front"};
+  static const std::vector<std::string> names{"ours-algorithm-2-order", "ours-sample-all", "afra-second-at-back",
+                                              "afra-all-front", "afra-paper", "ours-paper"};
   return names;
 }
 

@@ -25,7 +25,8 @@ const std::vector<MethodVariant>& method_variants();
 std::string variant_base(std::string_view method);
 /// "ours-no-split-cost", "ours-no-order", "ours-no-skip": what --ablation adds.
 const std::vector<std::string>& ablation_method_names();
-/// "afra-paper", "ours-paper", "afra-two-pass", "afra-all-front": the shared recursion's ablation.
+/// Issue 9's improvements switched off one at a time, and both methods as published: "ours-algorithm-2-order",
+/// "ours-sample-all", "afra-second-at-back", "afra-all-front", "afra-paper", "ours-paper".
 const std::vector<std::string>& recursion_ablation_method_names();
 /// The tracer factory's names, the variants, and "embree-robust" (Embree with EmbreeOptions::robust).
 bool is_known_method(std::string_view method);

@@ -80,7 +80,7 @@ std::string bench_usage() {
   return
       "usage: dacrt-bench [--scene FILE.glb|FILE.gltf|NAME]... [--sizes 512,1024,2048,4096] [--spp 4]\n"
       "                   [--kinds primary,secondary,diffuse] [--methods afra,ours,embree] [--threads 1]\n"
-      "                   [--ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
+      "                   [--ablation] [--improvements-ablation] [--json OUT.json] [--seed S] [--repeat N] [--isa auto|scalar|avx2|avx512]\n"
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
       "                   [--skip-alpha A] [--sampling-min-rays N] [--sampling-saving F] [--samples N_s]\n"
       "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F] [--profile]\n"
@@ -99,6 +99,9 @@ std::string bench_usage() {
       "               ours-no-split-cost, ours-no-order, ours-no-skip (default afra,ours,embree)\n"
       "  --threads N  threads per trace (default 1, the seed paper's setting)\n"
       "  --ablation   also run ours with each of its three mechanisms switched off in turn\n"
+      "  --improvements-ablation  also run issue 9's improvements switched off in turn and both methods as\n"
+      "               published: ours-algorithm-2-order, ours-sample-all, afra-second-at-back,\n"
+      "               afra-all-front, afra-paper, ours-paper\n"
       "  --json F     write every result, with all counters, to F\n"
       "  --seed S     seed of the pixel jitter and the diffuse bounces (default 1)\n"
       "  --repeat N   after a first (cold) call on a fresh tracer, trace each stream N more times (warm,\n"
@@ -163,6 +166,9 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
     } else if (option == "--ablation") {
       if (has_inline_value) throw std::invalid_argument("--ablation takes no value");
       o.ablation = true;
+    } else if (option == "--improvements-ablation") {
+      if (has_inline_value) throw std::invalid_argument("--improvements-ablation takes no value");
+      o.improvements_ablation = true;
     } else if (option == "--scene") {
       const std::string scene = take_value();
       if (scene.empty()) throw std::invalid_argument("--scene: empty scene name");
@@ -244,11 +250,13 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
   if (!o.explain_csv_path.empty() && o.explain_mismatches == 0) {
     throw std::invalid_argument("--explain-csv needs --explain-mismatches N");
   }
-  if (o.ablation) {
-    for (const std::string& m : ablation_method_names()) {
+  const auto add_methods = [&o](const std::vector<std::string>& names) {
+    for (const std::string& m : names) {
       if (std::find(o.methods.begin(), o.methods.end(), m) == o.methods.end()) o.methods.push_back(m);
     }
-  }
+  };
+  if (o.ablation) add_methods(ablation_method_names());
+  if (o.improvements_ablation) add_methods(recursion_ablation_method_names());
   return o;
 }
 

@@ -20,6 +20,7 @@ struct BenchOptions {
   int threads = 1;
   int chunks_per_thread = TracerOptions{}.chunks_per_thread;  ///< DACRT stream pieces per thread (threads > 1)
   bool ablation = false;                              ///< also run `ours` with each mechanism off in turn
+  bool improvements_ablation = false;                 ///< also run issue 9's improvements off, and the papers' methods
   std::string json_path;                              ///< empty: no JSON
   uint64_t seed = 1;
   int repeat = 3;                                     ///< warm calls after the cold one; their median is reported

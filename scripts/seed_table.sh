@@ -31,17 +31,27 @@ fi
 bench=./build/bench/dacrt-bench
 common=(--spp 4 --threads 1 --repeat "$repeat")
 main_cmd=("$bench" "${scene_args[@]}" --sizes "$sizes" --kinds primary,secondary,diffuse --methods afra,ours "${common[@]}")
-ablation_methods=afra,ours,ours-no-split-cost,ours-no-order,ours-no-skip,afra-paper,ours-paper,afra-two-pass,afra-all-front
-ablation_cmd=("$bench" "${scene_args[@]}" --sizes 1024 --kinds primary,secondary,diffuse --methods "$ablation_methods" "${common[@]}")
+ablation_cmd=("$bench" "${scene_args[@]}" --sizes 1024 --kinds primary,secondary,diffuse --methods afra,ours --ablation --improvements-ablation "${common[@]}")
 bunny=$shared/bunny.glb
 [ -f "$bunny" ] || bunny=hall
+big_cmd=("$bench" --scene "$shared/sibenik.glb" --sizes 4096 --kinds primary --methods afra,ours --spp 4 --threads 1 --repeat 1)
 embree_cmd=("$bench" --scene "$bunny" --sizes 2048 --spp 1 --kinds primary,diffuse --methods ours,embree --threads 1 --repeat "$repeat")
+threads_cmd=("$bench" --scene "$bunny" --sizes 2048 --spp 1 --kinds primary,diffuse --methods ours,embree --threads 2 --repeat "$repeat")
 
 "${main_cmd[@]}" --json "$out/main.json" | tee "$out/main.txt"
 "${ablation_cmd[@]}" --json "$out/ablation.json" | tee "$out/ablation.txt"
 "${embree_cmd[@]}" --json "$out/embree.json" | tee "$out/embree.txt"
+"${threads_cmd[@]}" --json "$out/embree-2-threads.json" | tee "$out/embree-2-threads.txt"
+main_jsons=("$out/main.json")
+commands=(--command "${main_cmd[*]}")
+if [ -z "${SCENES:-}" ] && [ -f "$shared/sibenik.glb" ] && [ -z "${NO_4096:-}" ]; then
+  # 4096^2 x 4 spp (67M rays, 5.4 GB in flight) on the seed's Sibenik primary rays only: the seed's largest size.
+  "${big_cmd[@]}" --json "$out/sibenik-4096.json" | tee "$out/sibenik-4096.txt"
+  main_jsons+=("$out/sibenik-4096.json")
+  commands+=(--command "${big_cmd[*]}")
+fi
 
-.venv/bin/python scripts/seed_table.py "$out/main.json" --ablation "$out/ablation.json" --embree "$out/embree.json" \
+.venv/bin/python scripts/seed_table.py "${main_jsons[@]}" --ablation "$out/ablation.json" --embree "$out/embree.json" "$out/embree-2-threads.json" \
   --chart docs/images/seed-speedup.png --chart-link docs/images/seed-speedup.png --readme README.md \
-  --command "${main_cmd[*]}" --command "${ablation_cmd[*]}" --command "${embree_cmd[*]}" >/dev/null
+  "${commands[@]}" --command "${ablation_cmd[*]}" --command "${embree_cmd[*]}" --command "${threads_cmd[*]}" >/dev/null
 echo "seed_table.sh: README.md and docs/images/seed-speedup.png updated from $out/"
