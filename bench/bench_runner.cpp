@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 
 #include "bench_methods.h"
+#include "dacrt/huge_page_buffer.h"
 #include "bench_streams.h"
 #include "double_oracle.h"
 #include "hit_comparison.h"
@@ -158,6 +160,15 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
       for (const std::string& kind : options.kinds) {
         const RayStream& rays = streams.stream(kind, *primary_tracer);
         HitStream reference_hits, hits;
+        // Every method's cold call must find the memory system in the same state: the first large allocation of
+        // a stream's size cost the first method up to 3x the setup of the next (Sibenik 2048^2: 810 ms against
+        // 264 ms), as the kernel assembled fresh huge pages. So a buffer of the records' size is touched and
+        // freed first, untimed.
+        {
+          HugePageBuffer prime;
+          prime.reserve(48 * (rays.size() + 64));
+          std::memset(prime.data(), 1, prime.capacity());
+        }
         for (const std::string& method : order) {
           BenchResult r;
           {
