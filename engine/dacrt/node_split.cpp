@@ -109,7 +109,8 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
     ctx.stats.ray_box_tests += tests;
     sampling_timer.count(tests);
   }
-  if (!binning_timer) binning_timer.emplace(ctx.profile, TracePhase::binning, depth);
+  // The binning's time resumes after the sampling (the same call: the candidates' costs, the partition).
+  if (!binning_timer) binning_timer.emplace(ctx.profile, TracePhase::binning, depth, /*new_call=*/false);
 
   const float area = box.surface_area();
   const int j = (config.ray_sampled_split_cost && sampled)  // mechanism 1

@@ -13,15 +13,17 @@ namespace dacrt {
 
 class PhaseTimer {
  public:
-  PhaseTimer(TraceProfile* profile, TracePhase phase, uint32_t depth)
+  /// `new_call`: false when this region continues one already counted (its time is added, not a call).
+  PhaseTimer(TraceProfile* profile, TracePhase phase, uint32_t depth, bool new_call = true)
       : counter_(profile ? &profile->phases[int(phase)][depth_band(depth)] : nullptr),
-        start_(counter_ ? __rdtsc() : 0) {}
+        start_(counter_ ? __rdtsc() : 0),
+        new_call_(new_call) {}
   PhaseTimer(const PhaseTimer&) = delete;
   PhaseTimer& operator=(const PhaseTimer&) = delete;
   ~PhaseTimer() {
     if (!counter_) return;
     counter_->cycles += __rdtsc() - start_;
-    ++counter_->calls;
+    counter_->calls += new_call_ ? 1 : 0;
     counter_->items += items_;
     counter_->swaps += swaps_;
   }
@@ -33,6 +35,7 @@ class PhaseTimer {
  private:
   PhaseCounter* counter_;
   uint64_t start_;
+  bool new_call_;
   uint64_t items_ = 0, swaps_ = 0;
 };
 
