@@ -153,10 +153,12 @@ def ablation_table(doc: dict) -> str:
 
 
 def embree_table(doc: dict) -> str:
-    rows = index(doc["results"])
+    rows: dict = OrderedDict()  # (scene, kind, size, threads) -> {method: result}
+    for r in doc["results"]:
+        rows.setdefault((r["scene"], r["kind"], r["size"], r["threads"]), {})[r["method"]] = r
     lines = ["| scene | size | kind | rays | threads | ours ms | embree build + trace ms | ours / embree | "
              "ours bytes per ray in flight |", "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
-    for (scene, kind, size), row in rows.items():
+    for (scene, kind, size, _), row in rows.items():
         o, e = row.get("ours"), row.get("embree")
         if not o or not e:
             continue
@@ -174,7 +176,7 @@ def chart(curves: dict, machine: str, path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt  # noqa: PLC0415
 
-    fig, ax = plt.subplots(figsize=(9, 5.5), dpi=110)
+    fig, ax = plt.subplots(figsize=(11, 5.5), dpi=110)
     styles = {"primary": "-", "secondary": "--", "diffuse": ":"}
     scenes = list(OrderedDict.fromkeys(scene for scene, _ in curves))
     colours = plt.get_cmap("tab10")
@@ -183,6 +185,15 @@ def chart(curves: dict, machine: str, path: str) -> None:
         ax.plot(sizes, [points[s] for s in sizes], styles.get(kind, "-"), marker="o",
                 color=colours(scenes.index(scene) % 10), label=f"{scene} {kind}")
     ax.axhline(1.0, color="black", linewidth=0.8)
+    by_size: dict = {}
+    for points in curves.values():
+        for size, v in points.items():
+            by_size.setdefault(size, []).append(v)
+    # Only sizes measured on every row: a size run on one scene (4096² on Sibenik) is no median of the set.
+    full = max(len(v) for v in by_size.values())
+    median_sizes = sorted(size for size, v in by_size.items() if len(v) == full)
+    ax.plot(median_sizes, [statistics.median(by_size[s]) for s in median_sizes], "-", color="black", linewidth=3,
+            marker="s", label="median of all rows", zorder=5)
     ax.set_xscale("log", base=2)
     all_sizes = sorted({s for points in curves.values() for s in points})
     ax.set_xticks(all_sizes, [f"{s}²" for s in all_sizes])
@@ -190,7 +201,7 @@ def chart(curves: dict, machine: str, path: str) -> None:
     ax.set_ylabel("speed-up ours / afra (warm)")
     ax.set_title(f"DACRT with ray sampling against Áfra's, one thread\n{machine}", fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, ncol=3, loc="best")
+    ax.legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path)
 
