@@ -75,8 +75,9 @@ void print_profiles(const std::vector<BenchResult>& results, std::ostream& out) 
       out << "  sampled children alpha (0.1 bins):";
       for (uint64_t c : p.alpha_histogram) out << " " << c;
       out << "\n  split unlike SAH at " << p.splits_unlike_sah << " of " << p.sampled_splits
-          << " sampled nodes (predicted to save " << fixed(p.predicted_tests_saved / 1e6, 1)
-          << "M ray/triangle tests); order unlike the first ray's at " << p.orders_unlike_first_ray << " of "
+          << " sampled nodes (eq. 2's cost of the SAH's choice minus the chosen one's, times the node's rays, "
+          << "summed: " << fixed(p.predicted_tests_saved / 1e6, 1)
+          << "M, a model figure that prices each child as one leaf); order unlike the first ray's at " << p.orders_unlike_first_ray << " of "
           << p.sampled_orders << "; filters skipped " << p.skips << " of " << p.skip_decisions << "\n";
     }
   }

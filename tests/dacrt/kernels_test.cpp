@@ -21,47 +21,14 @@
 #include "dacrt/kernels/kernel_table.h"
 #include "dacrt/prepared_rays.h"
 #include "dacrt/ray_partition.h"
+#include "support/kernel_isa.h"
 #include "support/test_scenes.h"
 
 namespace dacrt {
 
-// Names the ISA in gtest's failure messages (ADL finds it here, beside KernelIsa; static: this file's own).
-static void PrintTo(KernelIsa isa, std::ostream* os) {
-  *os << (isa == KernelIsa::scalar   ? "scalar"
-          : isa == KernelIsa::avx2   ? "avx2"
-          : isa == KernelIsa::avx512 ? "avx512"
-                                     : "automatic");
-}
-
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-std::string isa_name(const ::testing::TestParamInfo<KernelIsa>& info) {
-  switch (info.param) {
-    case KernelIsa::scalar: return "scalar";
-    case KernelIsa::avx2: return "avx2";
-    case KernelIsa::avx512: return "avx512";
-    case KernelIsa::automatic: break;
-  }
-  return "automatic";
-}
-
-/// Runs each test once per ISA; skips the ISAs this CPU (or build) lacks.
-class KernelIsaTest : public ::testing::TestWithParam<KernelIsa> {
- protected:
-  void SetUp() override {
-    try {
-      kernels_ = &kernels_for(GetParam());
-    } catch (const std::invalid_argument& e) {
-      GTEST_SKIP() << e.what();
-    }
-  }
-  const KernelTable& kernels() const { return *kernels_; }
-
- private:
-  const KernelTable* kernels_ = nullptr;
-};
 
 // ---- Bit-identical hits across ISAs --------------------------------------------------------------------------
 
@@ -498,8 +465,7 @@ TEST_P(KernelIsaTest, CountSampleHitsMatchesAScalarRecount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernel, KernelIsaTest,
-                         ::testing::Values(KernelIsa::scalar, KernelIsa::avx2, KernelIsa::avx512), isa_name);
+INSTANTIATE_TEST_SUITE_P(Kernel, KernelIsaTest, kEveryKernelIsa, kernel_isa_name);
 
 }  // namespace
 }  // namespace dacrt

@@ -13,6 +13,7 @@
 
 #include "dacrt/kernels/kernel_table.h"
 #include "dacrt/ray_filter.h"
+#include "support/kernel_isa.h"
 
 namespace dacrt {
 namespace {
@@ -59,17 +60,7 @@ const std::vector<Way>& ways() {
   return w;
 }
 
-class RayFilterTest : public ::testing::TestWithParam<KernelIsa> {
- protected:
-  void SetUp() override {
-    try {
-      kernels_ = &kernels_for(GetParam());
-    } catch (const std::invalid_argument& e) {
-      GTEST_SKIP() << e.what();
-    }
-  }
-  const KernelTable* kernels_ = nullptr;
-};
+using RayFilterTest = KernelIsaTest;
 
 TEST_P(RayFilterTest, GathersExactlyTheRecordsThatMeetTheBoxAtTheNamedEnd) {
   // Boxes that most, about half and few of the rays meet.
@@ -86,14 +77,14 @@ TEST_P(RayFilterTest, GathersExactlyTheRecordsThatMeetTheBoxAtTheNamedEnd) {
         const RayArrays r = records.arrays();
         // What the box test says of each record, before anything moves.
         std::vector<uint64_t> mask(total / 64 + 2, 0);
-        kernels_->classify_rays(r, boxes[b], 0, total, mask.data());
+        kernels().classify_rays(r, boxes[b], 0, total, mask.data());
         std::vector<bool> meets(total);
         for (size_t i = 0; i < total; ++i) meets[i] = (mask[i / 64] >> (i % 64)) & 1;
         const size_t expected = size_t(std::count(meets.begin() + begin, meets.begin() + begin + n, true));
 
         std::vector<uint64_t> scratch(n / 64 + 2, 0);
         const FilterResult result =
-            filter_rays(*kernels_, r, boxes[b], begin, n, way.side, way.one_pass, scratch.data());
+            filter_rays(kernels(), r, boxes[b], begin, n, way.side, way.one_pass, scratch.data());
         ASSERT_EQ(result.inside, expected);
         if (way.side != FilterSide::fewer_swaps) ASSERT_EQ(result.side, way.side);
         const size_t first = result.first(begin, n);
@@ -131,19 +122,13 @@ TEST_P(RayFilterTest, FewerSwapsIsNeverWorseThanEitherEnd) {
     for (int s = 0; s < 3; ++s) {
       Records records(n, 99 + n);
       std::vector<uint64_t> scratch(n / 64 + 2, 0);
-      swaps[s] = filter_rays(*kernels_, records.arrays(), box, 0, n, sides[s], false, scratch.data()).swaps;
+      swaps[s] = filter_rays(kernels(), records.arrays(), box, 0, n, sides[s], false, scratch.data()).swaps;
     }
     EXPECT_EQ(swaps[2], std::min(swaps[0], swaps[1])) << "n " << n;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIsa, RayFilterTest,
-                         ::testing::Values(KernelIsa::scalar, KernelIsa::avx2, KernelIsa::avx512),
-                         [](const ::testing::TestParamInfo<KernelIsa>& info) {
-                           return std::string(info.param == KernelIsa::scalar ? "scalar"
-                                              : info.param == KernelIsa::avx2 ? "avx2"
-                                                                              : "avx512");
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryIsa, RayFilterTest, kEveryKernelIsa, kernel_isa_name);
 
 }  // namespace
 }  // namespace dacrt
