@@ -84,6 +84,7 @@ std::string bench_usage() {
       "                   [--bins K] [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N]\n"
       "                   [--skip-alpha A] [--sampling-min-rays N] [--sampling-saving F] [--samples N_s]\n"
       "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F] [--profile]\n"
+      "                   [--profile-choices]\n"
       "\n"
       "Times closest-hit tracing of ray streams with each method and checks that the methods agree.\n"
       "  --scene S    a glTF file or a procedural scene name (hall, atrium, terrain); repeatable, each scene\n"
@@ -124,6 +125,9 @@ std::string bench_usage() {
       "  --profile    time each phase of the DACRT recursion (sampling, binning, classification, partition or\n"
       "               the one-pass filter, leaves) per band of 4 depths, with work counts and unit costs, and\n"
       "               ours' sampling decisions; printed after the table and written to the JSON (\"profile\")\n"
+      "  --profile-choices  --profile, and at the top-most nodes where ours' sampled split differs from the\n"
+      "               SAH's, also trace the SAH's split on a copy: what the choices cost or saved, measured\n"
+      "               (the copies add to the times: not for timings)\n"
       "\n"
       "Hits are compared with the first DACRT method given (the reference). Per ray: identical (same\n"
       "triangle, same t), t_ulp_difference (same triangle, t within tolerance), t_mismatch (same triangle,\n"
@@ -163,6 +167,9 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
     } else if (option == "--profile") {
       if (has_inline_value) throw std::invalid_argument("--profile takes no value");
       o.profile = true;
+    } else if (option == "--profile-choices") {
+      if (has_inline_value) throw std::invalid_argument("--profile-choices takes no value");
+      o.profile = o.profile_split_choices = true;
     } else if (option == "--ablation") {
       if (has_inline_value) throw std::invalid_argument("--ablation takes no value");
       o.ablation = true;

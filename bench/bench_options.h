@@ -31,6 +31,7 @@ struct BenchOptions {
   size_t explain_mismatches = 0;
   std::string explain_csv_path;                       ///< --explain-csv F: every checked ray as a CSV line
   bool profile = false;                               ///< --profile: time each phase of the DACRT recursion
+  bool profile_split_choices = false;                 ///< --profile-choices: also trace the SAH's alternatives
   bool help = false;
 };
 

@@ -120,6 +120,7 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
   tracer_options.dacrt = options.dacrt;
   tracer_options.chunks_per_thread = options.chunks_per_thread;
   tracer_options.profile = options.profile;
+  tracer_options.profile_split_choices = options.profile_split_choices;
   const std::string reference = reference_method(options.methods);
   // The reference runs first on every stream, so every other method is compared as soon as it finishes.
   std::vector<std::string> order{reference};

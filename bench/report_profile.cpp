@@ -1,5 +1,6 @@
 #include "report_profile.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -15,6 +16,10 @@ std::string fixed(double v, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
   return buffer;
+}
+
+nlohmann::json split_work_json(const TraceProfile& p, const SplitWork& w) {
+  return {{"ms", p.ms(w.cycles)}, {"box_tests", w.box_tests}, {"swaps", w.swaps}, {"triangle_tests", w.triangle_tests}};
 }
 
 }  // namespace
@@ -42,7 +47,12 @@ nlohmann::json profile_json(const TraceProfile& p) {
           {"sampled_orders", p.sampled_orders},
           {"orders_unlike_first_ray", p.orders_unlike_first_ray},
           {"skip_decisions", p.skip_decisions},
-          {"skips", p.skips}};
+          {"skips", p.skips},
+          {"split_choices",
+           {{"nodes", p.split_choices.nodes},
+            {"rays", p.split_choices.rays},
+            {"chosen", split_work_json(p, p.split_choices.chosen)},
+            {"sah", split_work_json(p, p.split_choices.sah)}}}};
 }
 
 void print_profiles(const std::vector<BenchResult>& results, std::ostream& out) {
@@ -79,6 +89,18 @@ void print_profiles(const std::vector<BenchResult>& results, std::ostream& out) 
           << "summed: " << fixed(p.predicted_tests_saved / 1e6, 1)
           << "M, a model figure that prices each child as one leaf); order unlike the first ray's at " << p.orders_unlike_first_ray << " of "
           << p.sampled_orders << "; filters skipped " << p.skips << " of " << p.skip_decisions << "\n";
+    }
+    const SplitChoiceCosts& c = p.split_choices;
+    if (c.nodes > 0) {
+      const auto work = [&](const SplitWork& w) {
+        return fixed(p.ms(w.cycles), 1) + " ms, " + fixed(double(w.box_tests) / 1e6, 2) + "M box tests, " +
+               fixed(double(w.swaps) / 1e6, 2) + "M swaps, " + fixed(double(w.triangle_tests) / 1e6, 2) +
+               "M triangle tests";
+      };
+      out << "  split choices (--profile-choices), at the " << c.nodes << " top-most nodes where the sampled split"
+          << " differs (" << c.rays << " rays):\n    as chosen: " << work(c.chosen) << "\n    the SAH's:  "
+          << work(c.sah) << "\n    the sampled choices " << (c.sah.cycles >= c.chosen.cycles ? "saved " : "cost ")
+          << fixed(std::abs(p.ms(c.sah.cycles) - p.ms(c.chosen.cycles)), 1) << " ms below those nodes\n";
     }
   }
 }

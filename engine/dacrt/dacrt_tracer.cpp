@@ -105,6 +105,7 @@ TraceStats DacrtTracer::trace(const RayStream& rays, bool any_hit) {
     if (options_.profile) {
       ctx->stats.profile = std::make_shared<TraceProfile>();
       ctx->profile = ctx->stats.profile.get();
+      ctx->measure_split_choices = options_.profile_split_choices;
     }
     trace_chunk(*ctx, begin, end - begin, tris.data());
     std::lock_guard lock(stats_mutex);

@@ -134,6 +134,28 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   }
   if (ctx.profile && sampled) profile_sampled_decisions(ctx, candidates, counts, sample_count, j, split, binning,
                                                         ray_begin, ray_count, area);
+  if (ctx.measure_split_choices && sampled && config.ray_sampled_split_cost) {
+    const int k = cheapest_sah_split(candidates, area, config);
+    if (k != j) {
+      SahAlternative& alt = split.sah;
+      alt.valid = true;
+      alt.binning = binning;
+      alt.last_left_bin = candidates.last_left_bin[k];
+      alt.left = {candidates.left_box[k], candidates.left_centroids[k], candidates.left_count[k], true};
+      alt.right = {candidates.right_box[k], candidates.right_centroids[k], candidates.right_count[k], true};
+      alt.left_first = config.sampled_traversal_order
+                           ? (config.order_from_rays_meeting_both
+                                  ? order_from_samples_meeting_both(counts[k], first_ray_direction)
+                                  : sampled_order_visits_left_first(counts[k]))
+                           : first_ray_visits_left_first(first_ray_direction);
+      if (config.skip_filtering) {
+        alt.left.filter_rays = !should_skip_filtering(float(counts[k].hits_left) / float(sample_count),
+                                                      skip_alpha_threshold(candidates.left_count[k], config));
+        alt.right.filter_rays = !should_skip_filtering(float(counts[k].hits_right) / float(sample_count),
+                                                       skip_alpha_threshold(candidates.right_count[k], config));
+      }
+    }
+  }
 
   const size_t left_count = partition_triangles(binning, candidates.last_left_bin[j], tris, tri_count);
   split.left.box = candidates.left_box[j];

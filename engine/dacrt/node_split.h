@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "dacrt/traversal_context.h"
+#include "dacrt/triangle_binning.h"
 
 namespace dacrt {
 
@@ -18,9 +19,20 @@ struct ChildNode {
   bool filter_rays = true;  ///< false: the child receives its parent's rays unfiltered (mechanism 3)
 };
 
+/// What Áfra's SAH would have chosen at a sampled node where the sampled split cost chose otherwise, with the
+/// order and filtering ours' mechanisms would give it: kept only for TracerOptions::profile_split_choices.
+struct SahAlternative {
+  bool valid = false;
+  Binning binning;
+  int last_left_bin = 0;
+  ChildNode left, right;
+  bool left_first = true;
+};
+
 struct NodeSplit {
   ChildNode left, right;    ///< left holds tris[0, left.triangle_count) after the call
   bool left_first = true;
+  SahAlternative sah;
 };
 
 /// Chooses the split of the node's triangles tris[0, tri_count), partitions them in place and decides the

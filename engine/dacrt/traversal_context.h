@@ -25,6 +25,9 @@ struct TraversalContext {
   TraceStats stats;
   SampleRays samples;
   TraceProfile* profile = nullptr;  ///< stats.profile when TracerOptions::profile, else null (phase_timer.h)
+  /// TracerOptions::profile_split_choices: trace the SAH's alternative as well at the top-most sampled nodes whose
+  /// sampled split differs (dacrt_recursion.cpp); false inside such a node, so that only the top-most are.
+  bool measure_split_choices = false;
 };
 
 }  // namespace dacrt

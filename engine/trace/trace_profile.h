@@ -48,6 +48,23 @@ struct PhaseCounter {
 /// Alpha (the fraction of the sampled rays that meet a child box, Nabata eq. 2) in ten bins of 0.1.
 inline constexpr int kAlphaBins = 10;
 
+/// The work of one way of splitting: cycles, and the counters that explain them.
+struct SplitWork {
+  uint64_t cycles = 0, box_tests = 0, swaps = 0, triangle_tests = 0;
+  void add(uint64_t c, uint64_t box, uint64_t sw, uint64_t tri) {
+    cycles += c; box_tests += box; swaps += sw; triangle_tests += tri;
+  }
+  void add(const SplitWork& o) { add(o.cycles, o.box_tests, o.swaps, o.triangle_tests); }
+};
+
+/// TracerOptions::profile_split_choices: at the top-most sampled nodes whose sampled split differs from the SAH's,
+/// the measured work of the children as chosen against that of the SAH's children (traced on a copy).
+struct SplitChoiceCosts {
+  uint64_t nodes = 0, rays = 0;
+  SplitWork chosen, sah;
+  void add(const SplitChoiceCosts& o) { nodes += o.nodes; rays += o.rays; chosen.add(o.chosen); sah.add(o.sah); }
+};
+
 struct TraceProfile {
   std::array<std::array<PhaseCounter, kDepthBands>, kTracePhases> phases{};
   double cycles_per_ms = 0;    ///< the time stamp counter's rate, measured against the clock over the call
@@ -62,6 +79,7 @@ struct TraceProfile {
   uint64_t orders_unlike_first_ray = 0; ///< ... of which visit the other child first than Áfra's first ray would
   uint64_t skip_decisions = 0;          ///< children of sampled nodes that could skip their filter
   uint64_t skips = 0;                   ///< ... of which did
+  SplitChoiceCosts split_choices;
 
   void add(const TraceProfile& o) {
     for (int p = 0; p < kTracePhases; ++p)
@@ -74,6 +92,7 @@ struct TraceProfile {
     orders_unlike_first_ray += o.orders_unlike_first_ray;
     skip_decisions += o.skip_decisions;
     skips += o.skips;
+    split_choices.add(o.split_choices);
   }
   void count_alpha(float alpha) {
     const int bin = int(alpha * kAlphaBins);

@@ -25,6 +25,10 @@ struct TracerOptions {
   KernelIsa isa = KernelIsa::automatic;
   /// DACRT only: time each phase of the recursion into TraceStats::profile (trace_profile.h).
   bool profile = false;
+  /// DACRT only, with profile: at the top-most nodes where the sampled split cost chose another split than the
+  /// SAH, also trace the SAH's split on a copy and record both costs (TraceProfile::split_choices). The copies
+  /// add to the call's time; never set it for timings.
+  bool profile_split_choices = false;
 };
 
 class Tracer {

@@ -75,5 +75,37 @@ TEST_F(TraceProfileTest, CountsAddUpToTheStatisticsAndChangeNothing) {
   }
 }
 
+// --profile-choices: the SAH's alternative is traced on copies, so the trace itself (hits, counters) is the same,
+// and the chosen side's measured work is part of the trace's own.
+TEST_F(TraceProfileTest, SplitChoicesAreMeasuredOnCopiesAndLeaveTheTraceAlone) {
+  TracerOptions plain;
+  plain.dacrt = DacrtConfig::ours();
+  plain.dacrt.sampling_min_rays = 200;  // sampled decisions deep enough in this small scene to differ from SAH
+  plain.dacrt.sampling_expected_saving = 0.f;
+  TracerOptions choices = plain;
+  choices.profile = choices.profile_split_choices = true;
+  TraceStats off, on;
+  const HitStream hits_off = trace_with("ours", mesh, rays, plain, true, &off);
+  const HitStream hits_on = trace_with("ours", mesh, rays, choices, true, &on);
+  EXPECT_EQ(compare_hits(hits_off, hits_on).mismatches, 0u);
+  EXPECT_EQ(on.ray_box_tests, off.ray_box_tests);
+  EXPECT_EQ(on.ray_swaps, off.ray_swaps);
+  EXPECT_EQ(on.ray_triangle_tests, off.ray_triangle_tests);
+  ASSERT_NE(on.profile, nullptr);
+  const SplitChoiceCosts& c = on.profile->split_choices;
+  ASSERT_GT(c.nodes, 0u) << "no sampled split differed from the SAH's: the test scene does not exercise this";
+  EXPECT_LE(c.nodes, on.profile->splits_unlike_sah);
+  EXPECT_LE(c.chosen.box_tests, on.ray_box_tests);
+  EXPECT_LE(c.chosen.triangle_tests, on.ray_triangle_tests);
+  EXPECT_GT(c.sah.box_tests, 0u);
+  EXPECT_GT(c.sah.triangle_tests, 0u);
+
+  TracerOptions afra = choices;
+  afra.dacrt = DacrtConfig::afra();
+  TraceStats afra_stats;
+  trace_with("afra", mesh, rays, afra, true, &afra_stats);
+  EXPECT_EQ(afra_stats.profile->split_choices.nodes, 0u) << "afra makes no sampled choice";
+}
+
 }  // namespace
 }  // namespace dacrt::testing
