@@ -21,6 +21,10 @@ const std::vector<MethodVariant>& method_variants() {
        [](DacrtConfig& c) { c = c.as_published(); }},
       {"ours-sample-all", "ours", "ours sampling at every node of at least 1,000 rays (the seed's rule alone)",
        [](DacrtConfig& c) { c.sampling_expected_saving = 0.f; }},
+      {"ours-split-any-saving", "ours", "ours taking the cheapest sampled split however small its sampled saving",
+       [](DacrtConfig& c) { c.sampled_split_confidence = 0.f; }},
+      {"ours-skip-at-0.5", "ours", "ours skipping a child's filter from alpha 0.5 (Nabata eq. 6) instead of 0.6",
+       [](DacrtConfig& c) { c.skip_alpha_threshold = 0.5f; }},
       {"ours-algorithm-2-order", "ours", "ours with Nabata Algorithm 2's traversal order (n_L > n_R)",
        [](DacrtConfig& c) { c.order_from_rays_meeting_both = false; }},
       {"afra-all-front", "afra", "afra gathering the second child's rays at the front too",
@@ -61,7 +65,8 @@ const std::vector<std::string>& ablation_method_names() {
 }
 
 const std::vector<std::string>& recursion_ablation_method_names() {
-  static const std::vector<std::string> names{"ours-algorithm-2-order", "ours-sample-all", "afra-second-at-back",
+  static const std::vector<std::string> names{"ours-algorithm-2-order", "ours-sample-all", "ours-split-any-saving",
+                                              "ours-skip-at-0.5", "afra-second-at-back",
                                               "afra-all-front", "afra-paper", "ours-paper"};
   return names;
 }

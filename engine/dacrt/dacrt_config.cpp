@@ -21,6 +21,8 @@ void validate_config(const DacrtConfig& c) {
   if (c.sampling_min_rays < c.sample_count) fail("sampling_min_rays must be at least sample_count");
   if (!(c.sampling_expected_saving >= 0.f && c.sampling_expected_saving <= 1.f))
     fail("sampling_expected_saving must be in [0, 1]");
+  if (!(c.sampled_split_confidence >= 0.f && c.sampled_split_confidence <= 10.f))
+    fail("sampled_split_confidence must be in [0, 10]");
   if (!(c.skip_alpha_threshold >= 0.f && c.skip_alpha_threshold <= 1.f)) fail("skip_alpha_threshold must be in [0, 1]");
   if (!(c.box_test_cost > 0.f) || !(c.triangle_test_cost > 0.f)) fail("box_test_cost and triangle_test_cost must be > 0");
   if (c.median_split_depth < 0 || c.median_split_depth > 200) fail("median_split_depth must be in [0, 200]");

@@ -50,8 +50,16 @@ struct DacrtConfig {
   /// A node with enough rays samples only where this fraction of the box tests below it would repay the
   /// sampling's own tests (sampling_decision.h) [D, issue 9]; 0: the seed's rule alone (sampling_min_rays).
   float sampling_expected_saving = 0.15f;
-  /// 1 - C_bv / (C_child N_child), ~0.5 for a box node (Nabata eqs. 5-6).
-  float skip_alpha_threshold = 0.5f;
+  /// Mechanism 1 takes a split other than the SAH's only where the samples' cost for it is lower than theirs
+  /// for the SAH's by this many standard errors of the two estimates (alpha from N_s samples has a standard
+  /// error of sqrt(alpha (1 - alpha) / N_s), 5 % at N_s = 100) [D, issue 9]; 0: the cheapest sampled cost, as
+  /// published.
+  float sampled_split_confidence = 1.f;
+  /// 1 - C_bv / (C_child N_child), ~0.5 for a box node (Nabata eqs. 5-6). We skip from 0.6 [D, issue 9]: a
+  /// skipped child's missing rays are classified and moved again by both grandchildren's filters, and a record
+  /// move costs ~12 box tests here, which eq. 6 does not price; swept over 0.5-0.9 on seven scenes (README),
+  /// 0.6 had the best median and lifted the bunny's rows by 2-5 %.
+  float skip_alpha_threshold = 0.6f;
   /// C_bv and C_tri, the costs of one ray/box and one ray/triangle test in our kernels, for eq. 5 at children
   /// that will be leaves (filter_skipping.h). Their ratio was measured with dacrt-bench [D].
   float box_test_cost = 1.f;
@@ -88,6 +96,8 @@ struct DacrtConfig {
     c.child_placement = ChildPlacement::front;
     c.order_from_rays_meeting_both = false;
     c.sampling_expected_saving = 0.f;
+    c.sampled_split_confidence = 0.f;
+    c.skip_alpha_threshold = 0.5f;
     return c;
   }
   /// Nabata et al. 2013: all three ray-aware mechanisms.

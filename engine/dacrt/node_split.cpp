@@ -113,9 +113,10 @@ NodeSplit split_node(TraversalContext& ctx, size_t ray_begin, size_t ray_count, 
   if (!binning_timer) binning_timer.emplace(ctx.profile, TracePhase::binning, depth, /*new_call=*/false);
 
   const float area = box.surface_area();
+  const int sah_choice = cheapest_sah_split(candidates, area, config);
   const int j = (config.ray_sampled_split_cost && sampled)  // mechanism 1
-                    ? cheapest_ray_sampled_split(candidates, counts, sample_count, area, config)
-                    : cheapest_sah_split(candidates, area, config);
+                    ? chosen_ray_sampled_split(candidates, counts, sample_count, area, sah_choice, config)
+                    : sah_choice;
   const float first_ray_direction = direction_on_axis(ctx.rays, ray_begin, binning.axis);
   if (config.sampled_traversal_order && sampled) {  // mechanism 2
     split.left_first = config.order_from_rays_meeting_both

@@ -5,6 +5,8 @@
 //   alpha_L,j = c_L,j / N_s,  alpha_R,j = c_R,j / N_s,  C_j = C_T + C_I (alpha_L,j N_L,j + alpha_R,j N_R,j)
 // so a split that does not reduce the number of rays per triangle is no longer chosen.
 
+#include <cmath>
+
 #include "dacrt/dacrt_config.h"
 #include "dacrt/kernels/kernel_table.h"
 #include "dacrt/sah_split_cost.h"
@@ -35,6 +37,33 @@ inline int cheapest_ray_sampled_split(const SplitCandidates& c, const CandidateC
     if (cost < best_cost || sah < best_sah) { best = j; best_cost = cost; best_sah = sah; }
   }
   return best;
+}
+
+/// The variance of ray_sampled_split_cost's estimate: each alpha is a binomial fraction of the N_s samples, with
+/// variance alpha (1 - alpha) / N_s, weighted by its child's triangle count.
+inline float ray_sampled_split_cost_variance(const SplitCandidates& c, const CandidateCounts& counts, int j,
+                                             int sample_count, const DacrtConfig& config) {
+  const float n = float(sample_count);
+  const float alpha_left = float(counts.hits_left) / n, alpha_right = float(counts.hits_right) / n;
+  const float left = config.intersection_cost * float(c.left_count[j]);
+  const float right = config.intersection_cost * float(c.right_count[j]);
+  return (left * left * alpha_left * (1.f - alpha_left) + right * right * alpha_right * (1.f - alpha_right)) / n;
+}
+
+/// Mechanism 1's choice [D, issue 9]: the sampled split replaces the SAH's only where the samples say it is
+/// cheaper beyond their own noise, by sampled_split_confidence standard errors of the two estimates (their
+/// variances added: the samples are shared, so this overstates the noise of the difference, never understates
+/// it). With N_s = 100, a node of a closed object seen from outside (the bunny) otherwise swaps the SAH's split
+/// for one whose sampled saving is noise at about half its sampled nodes, and pays more swaps below.
+inline int chosen_ray_sampled_split(const SplitCandidates& c, const CandidateCounts* counts, int sample_count,
+                                    float node_area, int sah_choice, const DacrtConfig& config) {
+  const int sampled = cheapest_ray_sampled_split(c, counts, sample_count, node_area, config);
+  if (sampled == sah_choice || config.sampled_split_confidence <= 0.f) return sampled;
+  const float saving = ray_sampled_split_cost(c, counts[sah_choice], sah_choice, sample_count, config) -
+                       ray_sampled_split_cost(c, counts[sampled], sampled, sample_count, config);
+  const float variance = ray_sampled_split_cost_variance(c, counts[sah_choice], sah_choice, sample_count, config) +
+                         ray_sampled_split_cost_variance(c, counts[sampled], sampled, sample_count, config);
+  return saving > config.sampled_split_confidence * std::sqrt(variance) ? sampled : sah_choice;
 }
 
 }  // namespace dacrt

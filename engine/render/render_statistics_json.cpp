@@ -39,6 +39,7 @@ Json dacrt_json(const DacrtConfig& c) {
       {"sample_count", c.sample_count},
       {"sampling_min_rays", c.sampling_min_rays},
       {"sampling_expected_saving", c.sampling_expected_saving},
+      {"sampled_split_confidence", c.sampled_split_confidence},
       {"skip_alpha_threshold", c.skip_alpha_threshold},
       {"box_test_cost", c.box_test_cost},
       {"triangle_test_cost", c.triangle_test_cost},

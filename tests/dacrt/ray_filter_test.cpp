@@ -86,7 +86,9 @@ TEST_P(RayFilterTest, GathersExactlyTheRecordsThatMeetTheBoxAtTheNamedEnd) {
         const FilterResult result =
             filter_rays(kernels(), r, boxes[b], begin, n, way.side, way.one_pass, scratch.data());
         ASSERT_EQ(result.inside, expected);
-        if (way.side != FilterSide::fewer_swaps) ASSERT_EQ(result.side, way.side);
+        if (way.side != FilterSide::fewer_swaps) {
+          ASSERT_EQ(result.side, way.side);
+        }
         const size_t first = result.first(begin, n);
         ASSERT_TRUE(first == begin || first + expected == begin + n);
         std::vector<uint32_t> ids;
