@@ -38,6 +38,22 @@ def index(results: list[dict]) -> dict:
     return out
 
 
+# Unit costs of the traversal's three kinds of work on the AVX2 machine the README names, from `dacrt-bench
+# --profile` (ns per ray/box test, record swap, ray/triangle test): the counters priced with them give a speed-up
+# that repeats exactly from run to run, to read beside the timed one on a noisy machine.
+UNIT_NS = {"ray_box_tests": 1.15, "ray_swaps": 12.6, "ray_triangle_tests": 3.4}
+
+
+def priced_ms(r: dict) -> float:
+    """The traversal's exact work counts priced at UNIT_NS, in ms (a model: setup and leaves' overhead left out)."""
+    return sum(r.get(key, 0) * ns for key, ns in UNIT_NS.items()) * 1e-6
+
+
+def priced_ratio(a: dict, o: dict) -> float:
+    p = priced_ms(o)
+    return priced_ms(a) / p if p > 0 else float("nan")
+
+
 def fmt_ms(ms: float) -> str:
     return f"{ms:,.0f}" if ms >= 100 else f"{ms:,.1f}"
 
@@ -70,6 +86,7 @@ def seed_table(doc: dict) -> tuple[str, dict]:
              "|---|---:|---|" + "---:|" * len(sizes)]
     curves: dict = OrderedDict()
     by_size: dict = {s: [] for s in sizes}
+    priced_by_size: dict = {s: [] for s in sizes}
     for scene in scenes_in_order(rows):
         for kind in kinds:
             cells, triangles = [], None
@@ -83,6 +100,7 @@ def seed_table(doc: dict) -> tuple[str, dict]:
                 s = ratio(a, o)
                 curves.setdefault((scene, kind), {})[size] = s
                 by_size[size].append(s)
+                priced_by_size[size].append((priced_ratio(a, o), scene, kind))
                 cells.append(f"{fmt_ms(a['trace_ms'])} / {fmt_ms(o['trace_ms'])} (**{s:.2f}**)")
             if triangles is not None:
                 lines.append(f"| {scene} | {triangles:,} | {kind} | " + " | ".join(cells) + " |")
@@ -92,6 +110,19 @@ def seed_table(doc: dict) -> tuple[str, dict]:
         if v:
             lines.append(f"{size}²: median ours/afra **{statistics.median(v):.2f}**, min {min(v):.2f}, max {max(v):.2f} "
                          f"over {len(v)} rows  ")
+    lines.append("")
+    units = ", ".join(f"{key.replace('ray_', '').replace('_', ' ')[:-1]} {ns} ns" for key, ns in UNIT_NS.items())
+    lines.append(f"The same rows' exact work counts priced at the unit costs of `--profile` ({units}): a speed-up "
+                 "that repeats from run to run, where the timed one moves with the machine's load.")
+    lines.append("")
+    for size in sizes:
+        v = priced_by_size[size]
+        if v:
+            worst = min(v)
+            below = sum(1 for p, _, _ in v if p < 1.0)
+            lines.append(f"{size}²: priced median ours/afra **{statistics.median(p for p, _, _ in v):.2f}**, "
+                         f"min {worst[0]:.2f} ({worst[1]} {worst[2]}), max {max(v)[0]:.2f}, {below} of {len(v)} "
+                         "rows below 1.00  ")
     return "\n".join(lines) + "\n", curves
 
 
@@ -103,8 +134,8 @@ def detail_table(doc: dict) -> str:
              "each call that is setup (ray records in, hits out: the same work for both methods), and the work counts.",
              "",
              "| scene | kind | rays | cold afra / ours ms (speed-up) | setup % warm / cold (ours) | box tests ours/afra "
-             "| triangle tests ours/afra | swaps ours/afra |",
-             "|---|---|---:|---:|---:|---:|---:|---:|"]
+             "| triangle tests ours/afra | swaps ours/afra | priced afra/ours |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for (scene, kind, s), row in rows.items():
         a, o = row.get("afra"), row.get("ours")
         if s != size or not a or not o:
@@ -116,7 +147,7 @@ def detail_table(doc: dict) -> str:
             f"({ratio(a, o, 'cold_ms'):.2f}) | {warm_setup:.1f} / {cold_setup:.1f} "
             f"| {100 * o['ray_box_tests'] / max(1, a['ray_box_tests']):.1f} % "
             f"| {100 * o['ray_triangle_tests'] / max(1, a['ray_triangle_tests']):.1f} % "
-            f"| {100 * o.get('ray_swaps', 0) / max(1, a.get('ray_swaps', 0)):.1f} % |")
+            f"| {100 * o.get('ray_swaps', 0) / max(1, a.get('ray_swaps', 0)):.1f} % | {priced_ratio(a, o):.2f} |")
     return "\n".join(lines) + "\n"
 
 

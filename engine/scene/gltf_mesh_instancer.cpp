@@ -53,7 +53,8 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
   std::vector<Vec3f> normals(count);
   std::vector<size_t> computed;  // vertices without a usable normal from the file
   for (size_t v = 0; v < count; ++v) {
-    if (!local.has_normal[v]) {
+    if (local.has_normal[v] == flat) continue;  // zero: SurfaceShader falls back to the geometric normal
+    if (local.has_normal[v] == computed_normal) {
       computed.push_back(v);
       continue;
     }
@@ -243,7 +244,11 @@ void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Pr
     const bool usable = normals && is_finite(n) && max_abs_component(n) > 0.f;
     unusable += normals && !usable;
     local.normals.push_back(n);
-    local.has_normal.push_back(usable ? 1 : 0);
+    if (usable) {
+      local.has_normal.push_back(from_file);
+    } else {
+      local.has_normal.push_back(!normals && missing_normals_ == MissingNormals::flat ? flat : computed_normal);
+    }
   }
   if (unusable > 0) {
     shading_.warnings.push_back(what + ": " + std::to_string(unusable) +

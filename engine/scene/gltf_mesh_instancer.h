@@ -28,15 +28,22 @@ class MeshInstancer {
 
   /// Per vertex of take()'s mesh and per triangle, with Attributes::shading (empty otherwise).
   struct Shading {
-    std::vector<Vec3f> normals;          ///< world space, unit length
+    std::vector<Vec3f> normals;          ///< world space, unit length; zero: flat (the primitive has no NORMAL)
     std::vector<float> uvs;              ///< 2 per vertex, 0 where the primitive has no TEXCOORD_0
     std::vector<int> triangle_material;  ///< the primitive's material index (checked), -1 for none
     std::vector<std::string> warnings;   ///< data that was replaced (unusable normals, non-finite uvs)
   };
 
+  /// What a primitive without NORMAL is shaded with. glTF 2.0 §3.7.2.1: "When normals are not specified, client
+  /// implementations MUST calculate flat normals"; smooth (area-weighted vertex normals) is what older exports
+  /// relied on some renderers to do.
+  enum class MissingNormals { flat, smooth };
+
   /// `source` names the file in error messages; both references must outlive the instancer.
-  MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes = Attributes::positions)
-      : model_(model), source_(source), attributes_(attributes), cache_(model.meshes.size()) {}
+  MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes = Attributes::positions,
+                MissingNormals missing_normals = MissingNormals::flat)
+      : model_(model), source_(source), attributes_(attributes), missing_normals_(missing_normals),
+        cache_(model.meshes.size()) {}
 
   /// Appends mesh `mesh_index` (in range) transformed by `world`. Throws SceneError for bad primitive data or
   /// when the total would pass kMaxTriangles.
@@ -49,13 +56,19 @@ class MeshInstancer {
   static constexpr size_t kMaxTriangles = size_t{1} << 28;
 
  private:
+  /// Where a vertex's shading normal comes from.
+  enum NormalSource : char {
+    computed_normal = 0,  ///< zero or non-finite in the file (or absent, MissingNormals::smooth): area-weighted, per instance
+    from_file = 1,        ///< the file's NORMAL, transformed
+    flat = 2,             ///< absent, MissingNormals::flat: stored as zero, so the renderer shades with the face normal
+  };
   /// One mesh's triangle primitives in mesh space.
   struct LocalMesh {
     std::vector<Vec3f> positions;
     std::vector<uint32_t> indices;
     // Attributes::shading only, per vertex and per triangle:
     std::vector<Vec3f> normals;      ///< as the file stores them
-    std::vector<char> has_normal;    ///< 0: none, or zero/non-finite in the file: computed per instance
+    std::vector<char> has_normal;    ///< a NormalSource per vertex
     std::vector<float> uvs;          ///< 2 per vertex
     std::vector<int> triangle_material;
   };
@@ -91,6 +104,7 @@ class MeshInstancer {
   const tinygltf::Model& model_;
   const std::string& source_;
   Attributes attributes_;
+  MissingNormals missing_normals_;
   std::vector<std::optional<LocalMesh>> cache_;
   TriangleMesh mesh_;
   Shading shading_;

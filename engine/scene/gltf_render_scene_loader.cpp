@@ -39,7 +39,7 @@ void warn_about_extensions(const tinygltf::Model& model, const std::string& path
 
 }  // namespace
 
-RenderScene load_render_scene(const std::string& path) {
+RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options) {
   const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
   const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path);
 
@@ -48,7 +48,9 @@ RenderScene load_render_scene(const std::string& path) {
   scene.source = path;
   warn_about_extensions(model, path, scene.warnings);
 
-  gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading);
+  gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
+                                options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
+                                                               : gltf::MeshInstancer::MissingNormals::flat);
   for (const gltf::MeshInstance& instance : instances.meshes) instancer.add_instance(instance.mesh, instance.world);
   scene.mesh = instancer.take();
   gltf::check_scene_mesh(scene.mesh, path);

@@ -12,8 +12,10 @@ namespace dacrt {
 /// Loads `path` (.gltf with external or data-URI buffers and images, or .glb), using the scene and node
 /// transforms as load_gltf_geometry does; its triangles are the same, in the same order.
 ///
-/// - normals: the file's NORMAL through the inverse transpose of the node matrix, normalised; where a
-///   primitive has none (or a zero/non-finite one) the area-weighted normal of the world-space triangles.
+/// - normals: the file's NORMAL through the inverse transpose of the node matrix, normalised; where a value
+///   is zero or not finite, the area-weighted normal of the world-space triangles (with a warning). A primitive
+///   without NORMAL is flat-shaded, as glTF 2.0 §3.7.2.1 requires: its vertices' normals are zero, which
+///   the renderer reads as "use the face normal" (options.smooth_missing_normals: area-weighted instead).
 ///   Primitives with different materials or attributes never share vertices.
 /// - uvs: TEXCOORD_0 (float or normalized 8/16-bit), 0 where absent.
 /// - materials: the file's, in file order, then a default grey one (default_material.h) when some primitive
@@ -27,6 +29,12 @@ namespace dacrt {
 /// Throws SceneError with load_gltf_geometry's messages for a bad file, and for an out-of-range material or
 /// light index, attribute counts that differ from POSITION's, or a camera or light node whose transform gives
 /// no usable pose.
-RenderScene load_render_scene(const std::string& path);
+struct RenderSceneOptions {
+  /// Shade primitives without NORMAL with area-weighted vertex normals instead of the specification's flat ones
+  /// (what some exporters' users expect from older renderers).
+  bool smooth_missing_normals = false;
+};
+
+RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options = {});
 
 }  // namespace dacrt

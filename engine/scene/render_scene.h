@@ -65,7 +65,7 @@ struct RenderScene {
   std::string name;
   std::string source;                 ///< the file it came from, or "builtin:..."
   TriangleMesh mesh;                  ///< world space, what every tracer gets
-  std::vector<Vec3f> normals;         ///< per vertex of mesh.positions, unit length (computed when absent)
+  std::vector<Vec3f> normals;         ///< per vertex of mesh.positions, unit length; zero: flat-shaded vertex
   std::vector<float> uvs;             ///< 2 per vertex (TEXCOORD_0), 0 when absent
   std::vector<uint32_t> triangle_material;  ///< per triangle, into materials
   std::vector<Material> materials;    ///< never empty: a default grey material when the file has none

@@ -33,7 +33,8 @@ using namespace render_scene_testing;
 
 /// Loads `positions` as one mesh (indexed by `indices`) under a node, with optional NORMAL.
 RenderScene load_mesh_under(const json& node, const std::vector<Vec3f>& positions, const std::vector<uint16_t>& indices,
-                            const std::vector<Vec3f>& normals, const TempDir& dir) {
+                            const std::vector<Vec3f>& normals, const TempDir& dir,
+                            RenderSceneOptions options = {.smooth_missing_normals = true}) {
   GltfWriter w;
   json primitive = GltfWriter::primitive(w.add_positions(positions), w.add_indices(indices));
   if (!normals.empty()) primitive["attributes"]["NORMAL"] = w.add_positions(normals);
@@ -41,7 +42,7 @@ RenderScene load_mesh_under(const json& node, const std::vector<Vec3f>& position
   json n = node;
   n["mesh"] = 0;
   w.set_scene({w.add_node(n)});
-  return load_render_scene(w.write_embedded(dir, "normals.gltf"));
+  return load_render_scene(w.write_embedded(dir, "normals.gltf"), options);
 }
 
 Vec3f geometric_normal(const RenderScene& s, size_t t) {
@@ -70,6 +71,23 @@ TEST(RenderSceneLoader, ComputedNormalsAreAreaWeighted) {
   const Vec3f expected = normalize(Vec3f{0.5f, 0.f, 2.f});
   // Vertex 0 of the file is the first used, so it stays vertex 0.
   expect_near(s.normals[0], expected, 1e-6f);
+}
+
+TEST(RenderSceneLoader, PrimitivesWithoutNormalAreFlatShadedByDefault) {
+  TempDir dir;
+  // glTF 2.0 §3.7.2.1: without NORMAL, flat normals. Stored as zero, which SurfaceShader::interpolated_normal
+  // answers with the triangle's own normal; the same file with smooth_missing_normals gets unit vertex normals.
+  const std::vector<Vec3f> v = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, -1}, {0, 1, 0}};
+  const RenderScene flat = load_mesh_under(json::object(), v, {0, 1, 2, 0, 3, 4}, {}, dir, RenderSceneOptions{});
+  ASSERT_EQ(flat.normals.size(), flat.mesh.positions.size());
+  for (const Vec3f& n : flat.normals) EXPECT_EQ(length(n), 0.f);
+  EXPECT_TRUE(flat.warnings.empty()) << "flat shading is what the specification asks, not a repair";
+  const RenderScene smooth = load_mesh_under(json::object(), v, {0, 1, 2, 0, 3, 4}, {}, dir);
+  for (const Vec3f& n : smooth.normals) EXPECT_NEAR(length(n), 1.f, 1e-6f);
+  // The file's normals, where it has them, are used whatever the option.
+  const RenderScene given = load_mesh_under(json::object(), v, {0, 1, 2, 0, 3, 4},
+                                            std::vector<Vec3f>(5, Vec3f{0, 1, 0}), dir, RenderSceneOptions{});
+  for (const Vec3f& n : given.normals) expect_near(n, Vec3f{0, 1, 0}, 1e-6f);
 }
 
 TEST(RenderSceneLoader, TransformsFileNormalsByTheInverseTranspose) {
@@ -165,7 +183,7 @@ TEST(RenderSceneLoader, KeepsTheGeometryLoadersTrianglesAndGivesEachPrimitiveIts
   w.doc["materials"] = {{{"name", "zero"}}, {{"name", "one"}}};
   w.set_scene({w.add_node({{"mesh", 0}}), w.add_node({{"mesh", 0}, {"scale", {-1.0, 1.0, 1.0}}})});
   const std::string path = w.write_embedded(dir, "materials.gltf");
-  const RenderScene s = load_render_scene(path);
+  const RenderScene s = load_render_scene(path, {.smooth_missing_normals = true});
   const LoadedScene g = load_gltf_geometry(path);
   ASSERT_EQ(s.mesh.triangle_count(), g.mesh.triangle_count());
   for (size_t t = 0; t < g.mesh.triangle_count(); ++t)

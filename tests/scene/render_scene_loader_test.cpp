@@ -288,14 +288,16 @@ TEST(RenderSceneLoader, DamagedFilesLoadConsistentlyOrThrowSceneErrorNeverAnythi
 TEST(RenderSceneLoader, LoadsTheBunny) {
   const std::string path = std::string(DACRT_SHARED_SCENES_DIR) + "/bunny.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
-  const RenderScene s = load_render_scene(path);
+  // The file has no NORMAL: flat-shaded by default (glTF 2.0 §3.7.2.1), every vertex normal zero.
+  for (const Vec3f& n : load_render_scene(path).normals) ASSERT_EQ(length(n), 0.f);
+  const RenderScene s = load_render_scene(path, {.smooth_missing_normals = true});
   EXPECT_EQ(s.mesh.triangle_count(), 69630u);
   ASSERT_EQ(s.materials.size(), 1u);
   EXPECT_EQ(s.triangle_material, std::vector<uint32_t>(69630, 0));
   ASSERT_EQ(s.normals.size(), s.mesh.positions.size());
   EXPECT_EQ(s.uvs.size(), 2 * s.mesh.positions.size());
   for (const Vec3f& n : s.normals) ASSERT_NEAR(length(n), 1.f, 1e-5f);
-  // The file has no normals: the computed ones face the same way as the triangles around them on average.
+  // With smooth normals computed, they face the same way as the triangles around them on average.
   size_t agreeing = 0;
   for (size_t t = 0; t < s.mesh.triangle_count(); ++t) {
     const Vec3f g = cross(s.mesh.vertex(t, 1) - s.mesh.vertex(t, 0), s.mesh.vertex(t, 2) - s.mesh.vertex(t, 0));

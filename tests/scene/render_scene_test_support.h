@@ -143,7 +143,10 @@ inline void expect_consistent(const RenderScene& s) {
   ASSERT_EQ(s.uvs.size(), 2 * s.mesh.positions.size());
   ASSERT_EQ(s.triangle_material.size(), s.mesh.triangle_count());
   for (uint32_t m : s.triangle_material) ASSERT_LT(m, s.materials.size());
-  for (const Vec3f& n : s.normals) ASSERT_NEAR(length(n), 1.f, 1e-5f);
+  // Unit length, or zero: a flat-shaded vertex (a primitive without NORMAL, glTF 2.0 §3.7.2.1).
+  for (const Vec3f& n : s.normals) {
+    if (length(n) != 0.f) ASSERT_NEAR(length(n), 1.f, 1e-5f);
+  }
   for (float uv : s.uvs) ASSERT_TRUE(std::isfinite(uv));
   for (const Material& m : s.materials) {
     for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,

@@ -59,8 +59,12 @@ class SeedTableTest(unittest.TestCase):
         # 1024: speed-ups 1.60 and 1.50, median 1.55.
         self.assertIn("1024²: median ours/afra **1.55**, min 1.50, max 1.60 over 2 rows", text)
         # Detail at the largest size: cold ratio, setup shares (5 % warm, 10 % cold), box tests 50 %.
-        self.assertIn("| hall | diffuse | 4,194,304 | 600 / 400 (1.50) | 5.0 / 10.0 | 50.0 % | 100.0 % | 100.0 % |",
-                      text)
+        # ... and the counters priced (box 1.15, swap 12.6, triangle 3.4 ns): afra 411 against ours 353.5 ns.
+        self.assertIn("| hall | diffuse | 4,194,304 | 600 / 400 (1.50) | 5.0 / 10.0 | 50.0 % | 100.0 % | 100.0 % "
+                      "| 1.16 |", text)
+        # The priced speed-ups: 1.00 (equal counts) and 1.16 at 1024, median 1.08.
+        self.assertIn("1024²: priced median ours/afra **1.08**, min 1.00 (hall primary), max 1.16, 0 of 2 rows below "
+                      "1.00", text)
 
     def test_ablation_is_relative_to_each_variants_base(self):
         main = self.write("main.json", bench([result("bunny", "primary", 1024, "afra", 200.0),
