@@ -71,6 +71,11 @@ SceneFacts gather(const RenderScene& scene) {
 
 }  // namespace
 
+bool scene_emits_light(const RenderScene& scene) {
+  const SceneFacts f = gather(scene);
+  return f.punctual + f.emissive_triangles > 0;
+}
+
 EffectSet analyze_effects(const RenderScene& scene, const RenderSettings& settings, bool environment_emits) {
   const SceneFacts f = gather(scene);
   EffectSet e;

@@ -28,6 +28,10 @@ struct EffectSet {
   std::vector<EffectDecision> decisions;  ///< every stage above with `enabled` and the reason, for statistics
 };
 
+/// Whether anything in the scene itself emits: a punctual light of non-zero intensity and colour, or an
+/// emissive surface (the environment aside).
+bool scene_emits_light(const RenderScene& scene);
+
 /// Analyses scene + settings. `environment_emits`: whether the job's environment (constant and map) is
 /// anything but black. With settings.force_all_effects every stage is enabled and max_depth = settings.bounces;
 /// the reasons then say what the analysis would have decided.

@@ -26,6 +26,10 @@ struct RenderSettings {
   Vec3f environment{0.f, 0.f, 0.f};  ///< constant environment radiance (linear RGB)
   std::string environment_map;  ///< optional equirectangular image (EXR/HDR/PNG), multiplied by `environment`
                                 ///< when that is non-zero, else used as is
+  /// "environment: auto": where nothing in the scene emits (no punctual light, no emissive surface) and the
+  /// environment above is black, light the scene with a constant white sky (radiance 1) instead of rendering
+  /// black, and say so (RenderStatistics::lit_by_auto_environment and a warning). Elsewhere it changes nothing.
+  bool environment_auto = false;
   bool aovs = false;            ///< also produce albedo, normal and depth
   bool force_all_effects = false;  ///< build every stage even where the scene analysis says it is not needed
   DacrtConfig dacrt;            ///< parameters of afra / ours

@@ -47,6 +47,11 @@ struct RenderStatistics {
   uint64_t nonfinite_contributions = 0;  ///< path contributions dropped by the renderer's guard for being NaN or
                                          ///< Inf before they reached a pixel (expected 0)
   int max_depth = 0;              ///< bounces the effect analysis allowed (<= settings.bounces)
+  /// RenderSettings::environment_auto found nothing that emits and lit the scene with a white sky.
+  bool lit_by_auto_environment = false;
+  /// What the user should know about the image: that it is black because nothing emits light, or that the auto
+  /// environment lit it. Callers print them (the CLI on stderr, the service in the Job).
+  std::vector<std::string> warnings;
   uint64_t waves = 0;             ///< how many waves of paths the render was split into (memory bound)
 };
 

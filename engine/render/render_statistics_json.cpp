@@ -76,6 +76,7 @@ Json job_json(const RenderSettings& s) {
       {"camera_pose", pose},
       {"environment", vec3_json(s.environment)},
       {"environment_map", s.environment_map},
+      {"environment_auto", s.environment_auto},
       {"aovs", s.aovs},
       {"force_all_effects", s.force_all_effects},
       {"max_paths_per_wave", s.max_paths_per_wave},
@@ -218,6 +219,8 @@ std::string render_report_json(const RenderScene& scene, const RenderSettings& s
   report["bounces"] = Json::array();
   for (const BounceStatistics& b : stats.bounces) report["bounces"].push_back(bounce_json(b));
   report["totals"] = totals_json(stats);
+  report["lit_by_auto_environment"] = stats.lit_by_auto_environment;
+  report["warnings"] = stats.warnings;
   if (vs_reference) {
     report["reference"] = Json{
         {"rmse", finite_or_null(vs_reference->rmse)},

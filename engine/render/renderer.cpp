@@ -150,7 +150,10 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   validate_settings(settings);
   validate_render_scene(scene);
   const std::optional<ImageRGBA> map = load_environment_map(settings.environment_map);
-  const Environment environment(settings.environment, map ? &*map : nullptr);
+  const Environment given_environment(settings.environment, map ? &*map : nullptr);
+  const bool scene_emits = scene_emits_light(scene);
+  const bool auto_lit = settings.environment_auto && !scene_emits && given_environment.black();
+  const Environment environment = auto_lit ? Environment(Vec3f{1.f, 1.f, 1.f}, nullptr) : given_environment;
   const EffectSet effects = given_effects ? *given_effects : analyze_effects(scene, settings, !environment.black());
   const PinholeCamera camera(choose_camera(scene, settings), settings.width, settings.height);
 
@@ -158,6 +161,14 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   RenderStatistics& stats = result.statistics;
   stats.effects = effects.decisions;
   stats.max_depth = effects.max_depth;
+  stats.lit_by_auto_environment = auto_lit;
+  if (auto_lit) {
+    stats.warnings.push_back("nothing in the scene emits light: lit by a constant white environment of radiance 1 "
+                             "(environment auto)");
+  } else if (!scene_emits && environment.black()) {
+    stats.warnings.push_back("nothing in the scene emits light and the environment is black: the image is black "
+                             "(set an environment radiance, or environment auto for a white sky)");
+  }
   const uint64_t pixels = uint64_t(settings.width) * uint64_t(settings.height);
   const uint64_t paths = pixels * uint64_t(settings.spp);
   // Ray streams index rays with 32 bits; keep a wave below that whatever max_paths_per_wave says.

@@ -86,6 +86,33 @@ TEST(RendererEffects, NothingEmitsMeansNoBouncesAndABlackImage) {
   EXPECT_EQ(r.statistics.bounces[0].secondary_rays + r.statistics.bounces[0].shadow_rays, 0u);
   for (size_t i = 0; i < r.color.pixels.size(); i += 4) EXPECT_EQ(r.color.pixels[i], 0.f);
   EXPECT_GT(region_mean(r.color, 0, 0, -1, -1, 3).mean, 0.1);  // alpha still marks the sphere
+  // ... and the render says why it is black.
+  EXPECT_FALSE(r.statistics.lit_by_auto_environment);
+  ASSERT_EQ(r.statistics.warnings.size(), 1u);
+  EXPECT_NE(r.statistics.warnings[0].find("nothing in the scene emits light"), std::string::npos);
+}
+
+TEST(RendererEffects, AutoEnvironmentLightsAnUnlitSceneAsAWhiteSkyAndSaysSo) {
+  RenderSettings settings = small_settings(16, 2, 3);
+  settings.environment_auto = true;
+  const RenderResult lit = render(sphere_under_sky(lambert(0.8f)), settings);
+  EXPECT_TRUE(lit.statistics.lit_by_auto_environment);
+  ASSERT_EQ(lit.statistics.warnings.size(), 1u);
+  EXPECT_NE(lit.statistics.warnings[0].find("environment auto"), std::string::npos);
+  // The same image as asking for a constant environment of 1 outright.
+  RenderSettings white = small_settings(16, 2, 3);
+  white.environment = {1.f, 1.f, 1.f};
+  const RenderResult expected = render(sphere_under_sky(lambert(0.8f)), white);
+  EXPECT_EQ(lit.color.pixels, expected.color.pixels);
+  EXPECT_TRUE(expected.statistics.warnings.empty());
+  // Where something emits, auto changes nothing.
+  RenderSettings lamp = small_settings(16, 2, 3);
+  const RenderResult plain = render(lit_floor(), lamp);
+  lamp.environment_auto = true;
+  const RenderResult with_auto = render(lit_floor(), lamp);
+  EXPECT_FALSE(with_auto.statistics.lit_by_auto_environment);
+  EXPECT_TRUE(with_auto.statistics.warnings.empty());
+  EXPECT_EQ(with_auto.color.pixels, plain.color.pixels);
 }
 
 TEST(RendererEffects, NonScatteringMaterialsNeedNoBounces) {
