@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "image/tone_map.h"
 
 namespace dacrt {
 
@@ -47,9 +48,10 @@ struct ExrLayer {
 void write_exr(const std::string& path, const ImageRGBA& color, const std::vector<ExrLayer>& layers,
                const ImageMetadata& metadata);
 
-/// A tone-mapped 8-bit sRGB PNG of linear radiance: exposure in stops, then x / (1 + x) per channel
-/// (Reinhard), then the sRGB transfer curve. Atomic like write_exr.
-void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops = 0.f);
+/// An 8-bit sRGB PNG of linear radiance: exposure in stops, then the view transform per channel (tone_map.h;
+/// standard: clamped, so radiance 1 is white), then the sRGB transfer curve. Atomic like write_exr.
+void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops = 0.f,
+                       ViewTransform view = ViewTransform::standard);
 
 /// Reads back an EXR's attributes (for tests and for --reference checks): every string, int and float attribute.
 ImageMetadata read_image_metadata(const std::string& path);

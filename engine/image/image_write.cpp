@@ -96,7 +96,7 @@ void write_exr(const std::string& path, const ImageRGBA& color, const std::vecto
   });
 }
 
-void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops) {
+void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops, ViewTransform view) {
   if (!std::isfinite(exposure_stops))
     throw std::invalid_argument("write_png_preview: the exposure must be finite, got " +
                                 std::to_string(exposure_stops));
@@ -105,7 +105,7 @@ void write_png_preview(const std::string& path, const ImageRGBA& linear, float e
 
   std::vector<uint8_t> bytes(4 * linear.pixel_count());
   for (size_t p = 0; p < linear.pixel_count(); ++p) {
-    for (int c = 0; c < 3; ++c) bytes[4 * p + c] = preview_byte(linear.pixels[4 * p + c], scale);
+    for (int c = 0; c < 3; ++c) bytes[4 * p + c] = preview_byte(linear.pixels[4 * p + c], scale, view);
     bytes[4 * p + 3] = 255;  // a preview is opaque: the renderer's alpha is coverage, not for display
   }
 

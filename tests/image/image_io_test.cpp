@@ -141,13 +141,19 @@ TEST(ExrIo, BadLayersAreRefusedBeforeAnyFileExists) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
-TEST(PngPreview, ToneCurveOfKnownValues) {
+TEST(PngPreview, ViewTransformsOfKnownValues) {
   TempDir dir;
-  // Reinhard maps 1 to exactly 0.5 and sRGB(0.5) = 0.73536 -> byte 188; 3 -> 0.75 -> 225; 0.001 falls on the
-  // linear toe of the sRGB curve (12.92 * 0.000999 * 255 = 3.29 -> 3).
+  // Standard clamps, so radiance 1 is white (a constant sky of 1 shows as 255) and 0.25 is sRGB(0.25) = 0.537 ->
+  // 137. Reinhard maps 1 to exactly 0.5 and sRGB(0.5) = 0.73536 -> byte 188; 3 -> 0.75 -> 225. ACES filmic maps 1
+  // to 2.54 / 3.16 = 0.804 -> 232. 0.001 falls on the linear toe of the sRGB curve (12.92 * 0.001 * 255 = 3.3).
   const float inputs[] = {0.f, 1.f, 3.f, 0.001f, -2.f, std::numeric_limits<float>::quiet_NaN(),
                           std::numeric_limits<float>::infinity(), 0.25f};
-  const int expected[] = {0, 188, 225, 3, 0, 0, 255, 124};
+  const struct {
+    ViewTransform view;
+    int expected[8];
+  } cases[] = {{ViewTransform::standard, {0, 255, 255, 3, 0, 0, 255, 137}},
+               {ViewTransform::reinhard, {0, 188, 225, 3, 0, 0, 255, 124}},
+               {ViewTransform::filmic, {0, 232, 250, 1, 0, 0, 255, 165}}};
   const int n = int(std::size(inputs));
   ImageRGBA image(n, 1);
   for (int x = 0; x < n; ++x) {
@@ -156,23 +162,45 @@ TEST(PngPreview, ToneCurveOfKnownValues) {
     p[3] = 0.f;  // the preview is opaque whatever the alpha
   }
   const std::string path = dir.file("preview.png");
-  write_png_preview(path, image);
-  const ImageRGBA back = read_image(path);
-  ASSERT_EQ(back.width, n);
-  ASSERT_EQ(back.height, 1);
-  for (int x = 0; x < n; ++x) {
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(std::lround(back.at(x, 0)[c] * 255.f), expected[x]) << "input " << inputs[x];
-    EXPECT_EQ(back.at(x, 0)[3], 1.f);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(view_transform_name(c.view));
+    write_png_preview(path, image, 0.f, c.view);
+    const ImageRGBA back = read_image(path);
+    ASSERT_EQ(back.width, n);
+    ASSERT_EQ(back.height, 1);
+    for (int x = 0; x < n; ++x) {
+      for (int ch = 0; ch < 3; ++ch) {
+        EXPECT_EQ(std::lround(back.at(x, 0)[ch] * 255.f), c.expected[x]) << "input " << inputs[x];
+      }
+      EXPECT_EQ(back.at(x, 0)[3], 1.f);
+    }
   }
+  // The default is standard.
+  write_png_preview(path, image);
+  EXPECT_EQ(std::lround(read_image(path).at(1, 0)[0] * 255.f), 255);
 
   // One stop of exposure doubles the radiance: 0.5 then shows as 1 did.
   ImageRGBA half(1, 1);
   half.pixels = {0.5f, 0.5f, 0.5f, 1.f};
-  write_png_preview(path, half, 1.f);
+  write_png_preview(path, half, 1.f, ViewTransform::reinhard);
   EXPECT_EQ(std::lround(read_image(path).at(0, 0)[0] * 255.f), 188);
-  EXPECT_EQ(preview_byte(0.5f, std::exp2(1.f)), 188);
+  EXPECT_EQ(preview_byte(0.5f, std::exp2(1.f), ViewTransform::reinhard), 188);
+  EXPECT_EQ(preview_byte(0.5f, std::exp2(1.f)), 255);
   EXPECT_THROW(write_png_preview(path, half, std::numeric_limits<float>::infinity()), std::invalid_argument);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"preview.png"});
+}
+
+TEST(PngPreview, ViewTransformNamesRoundTripAndBadOnesAreNamed) {
+  for (ViewTransform v : {ViewTransform::standard, ViewTransform::filmic, ViewTransform::reinhard}) {
+    EXPECT_EQ(parse_view_transform(view_transform_name(v)), v);
+  }
+  try {
+    parse_view_transform("agx");
+    FAIL() << "agx was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'agx' is not a view transform (standard, filmic or reinhard)"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(ReadImage, EightBitRgbaPngKeepsStraightAlpha) {
