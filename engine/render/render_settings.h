@@ -45,11 +45,14 @@ struct RenderSettings {
 
 /// Where a render is: the phase names "build" (the tracer's set_scene, fraction 0), then "trace" and "shade" per
 /// bounce of each wave, and "done" (fraction 1), with bounce and an overall fraction in [0, 1] that increases
-/// strictly from call to call.
+/// strictly from call to call and follows the time the work takes (time done over time done plus time left).
 struct RenderProgress {
   double fraction = 0.0;
   int bounce = 0;
   std::string phase;
+  /// Seconds left by the work still to do at the time per ray measured so far (progress_tracker.h); -1 until
+  /// a first phase has been timed, 0 at "done".
+  double eta_seconds = -1.0;
 };
 
 /// Called from the rendering thread at every phase change; return false to cancel (render() then throws

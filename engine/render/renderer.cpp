@@ -175,9 +175,8 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   const uint64_t wave_paths = std::min<uint64_t>(settings.max_paths_per_wave, uint64_t(1) << 31);
   const uint64_t waves = (paths + wave_paths - 1) / wave_paths;
   stats.waves = waves;
-  const size_t steps_per_wave = 2 * size_t(effects.max_depth + 1);
-  ProgressTracker tracker(progress, 1 + size_t(waves) * steps_per_wave, settings.cancel);
-  tracker.report(0, "build", 0);
+  ProgressTracker tracker(progress, effects.max_depth, waves, settings.cancel);
+  tracker.build();
 
   TracerOptions options;
   options.dacrt = settings.dacrt;
@@ -200,7 +199,7 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   for (uint64_t w = 0; w < waves; ++w) {
     const uint64_t first = w * wave_paths;
     const size_t count = size_t(std::min(wave_paths, paths - first));
-    integrator.render_wave(first, count, 1 + size_t(w) * steps_per_wave, film);
+    integrator.render_wave(first, count, w, film);
     const auto start = Clock::now();
     accumulator.add_wave(film, first, count, pixels, parallel);
     stats.shade_ms += ms_since(start);

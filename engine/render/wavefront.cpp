@@ -126,7 +126,7 @@ void WavefrontIntegrator::generate_camera_rays(uint64_t first, size_t count) {
   });
 }
 
-void WavefrontIntegrator::render_wave(uint64_t first, size_t count, size_t first_step, WaveFilm& film) {
+void WavefrontIntegrator::render_wave(uint64_t first, size_t count, uint64_t wave, WaveFilm& film) {
   wave_first_ = first;
   const EffectSet& fx = c_.effects;
 
@@ -140,7 +140,7 @@ void WavefrontIntegrator::render_wave(uint64_t first, size_t count, size_t first
     const size_t n = rays_.size();
     (bounce == 0 ? stats.primary_rays : stats.secondary_rays) += n;
 
-    progress_.report(first_step + 2 * size_t(bounce), "trace", bounce);
+    progress_.phase(wave, bounce, /*trace=*/true, n);
     start = Clock::now();
     accumulate(stats.closest, trace_closest(rays_, hits_));
     stats.trace_ms += ms_since(start);
@@ -152,7 +152,7 @@ void WavefrontIntegrator::render_wave(uint64_t first, size_t count, size_t first
       stats.shade_ms += ms_since(start) - traced;
     }
 
-    progress_.report(first_step + 2 * size_t(bounce) + 1, "shade", bounce);
+    progress_.phase(wave, bounce, /*trace=*/false, n);
     start = Clock::now();
     alive_.assign(n, 0);
     Counters counters;

@@ -80,9 +80,9 @@ class WavefrontIntegrator {
   WavefrontIntegrator(const RenderContext& context, RenderStatistics& statistics, ProgressTracker& progress);
 
   /// Renders paths [first, first + count) into `film` (reset here). Adds to the statistics' per-bounce
-  /// entries. Reports progress steps first_step + 2 bounce ("trace") and + 1 ("shade"); throws
-  /// RenderCancelled from the progress callback, or as soon as the settings' cancel flag is seen.
-  void render_wave(uint64_t first, size_t count, size_t first_step, WaveFilm& film);
+  /// entries. Reports the start of each bounce's trace and shade phase, with its ray count, as wave `wave`;
+  /// throws RenderCancelled from the progress callback, or as soon as the settings' cancel flag is seen.
+  void render_wave(uint64_t first, size_t count, uint64_t wave, WaveFilm& film);
 
  private:
   struct PathState {
