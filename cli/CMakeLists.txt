@@ -3,18 +3,14 @@
 add_library(dacrt_cli STATIC
   render_options.cpp
   render_command.cpp
-  render_output.cpp
   progress_bar.cpp
   interrupt.cpp
-  scene_hash.cpp
-  sha256.cpp
   sweep.cpp
   sweep_report.cpp
 )
 # Headers are included as "cli/...", beside the engine's own include root.
 target_include_directories(dacrt_cli PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(dacrt_cli PUBLIC dacrt::render PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
-target_compile_definitions(dacrt_cli PRIVATE DACRT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dacrt_cli PUBLIC dacrt::render dacrt::output PRIVATE nlohmann_json::nlohmann_json)
 add_library(dacrt::cli ALIAS dacrt_cli)
 
 add_executable(dacrt-render

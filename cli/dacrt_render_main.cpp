@@ -10,7 +10,7 @@
 #include "cli/interrupt.h"
 #include "cli/render_command.h"
 #include "cli/render_options.h"
-#include "cli/render_output.h"
+#include "output/render_output.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/triangle_mesh.h"
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (options.version) {
-      std::printf("dacrt-render %s\n", dacrt_version().c_str());
+      std::printf("dacrt-render %s\n", output::dacrt_version().c_str());
       return 0;
     }
     check_paths(options);

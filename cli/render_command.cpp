@@ -6,8 +6,8 @@
 
 #include "cli/interrupt.h"
 #include "cli/progress_bar.h"
-#include "cli/render_output.h"
-#include "cli/scene_hash.h"
+#include "output/render_output.h"
+#include "output/scene_hash.h"
 #include "cli/sweep.h"
 #include "cli/sweep_report.h"
 #include "render/render_statistics_json.h"
@@ -67,8 +67,8 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
   const auto note = [&](const std::string& path) { written += (written.empty() ? "" : ", ") + path; };
   if (!options.out_path.empty()) {
     const ImageMetadata metadata =
-        render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
-    write_render_exr(options.out_path, result, metadata);
+        output::render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
+    output::write_render_exr(options.out_path, result, metadata);
     note(options.out_path);
   }
   if (!options.preview_path.empty()) {
@@ -76,7 +76,7 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
     note(options.preview_path);
   }
   if (!options.stats_path.empty()) {
-    write_text_file(options.stats_path, render_report_json(scene, settings, result, difference));
+    output::write_text_file(options.stats_path, render_report_json(scene, settings, result, difference));
     note(options.stats_path);
   }
   return written;
@@ -117,7 +117,7 @@ int run_render(const RenderOptions& options) {
   }
   const RenderScene scene = load_scene_with_warnings(options.scene);
   // Hashed right after loading, so the hash describes the bytes that were rendered even if the file changes later.
-  const std::string hash = scene_hash(options.scene, scene);
+  const std::string hash = output::scene_hash(options.scene, scene);
   const RenderResult result = render_with_progress(scene, settings, options.progress, "dacrt-render:");
   std::optional<ImageDifference> difference;
   if (reference) difference = compare_images(result.color, *reference);
@@ -137,7 +137,7 @@ int run_sweep_command(const RenderOptions& options) {
     scene = load_scene_with_warnings(options.scene);
   } else {
     scene = load_scene_with_warnings(options.scene);
-    const std::string hash = scene_hash(options.scene, *scene);
+    const std::string hash = output::scene_hash(options.scene, *scene);
     const RenderSettings reference_settings = sweep_reference_settings(options.settings, sweep);
     RenderResult result = render_with_progress(*scene, reference_settings, options.progress, "dacrt-render: reference");
     info.method = reference_settings.method;
@@ -153,7 +153,7 @@ int run_sweep_command(const RenderOptions& options) {
       [](const std::string& line) { std::fprintf(stderr, "dacrt-render: sweep %s\n", line.c_str()); },
       [] { return !interrupt_requested(); });
   for (const std::string& path : sweep.outputs) {
-    write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
+    output::write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
   }
   std::printf("%s: %zu renders (%zu spp values x %d bounce settings x %zu methods) against a %s reference\n",
               scene->name.c_str(), table.rows.size(), sweep_spp_series(sweep.spp_max).size(), sweep.bounces_max + 1,

@@ -2,13 +2,13 @@
 
 #include <cstdio>
 
-#include "cli/sha256.h"
+#include "output/sha256.h"
 
 namespace dacrt::cli {
 namespace {
 
 std::string image_digest(const ImageRGBA& image) {
-  return sha256_hex(image.pixels.data(), image.pixels.size() * sizeof(float));
+  return output::sha256_hex(image.pixels.data(), image.pixels.size() * sizeof(float));
 }
 
 std::string row_line(size_t index, size_t count, const SweepRow& row) {

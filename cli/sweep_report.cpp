@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/render_output.h"
+#include "output/render_output.h"
 #include "cli/sweep_report.h"
 
 namespace dacrt::cli {
@@ -42,7 +42,7 @@ std::string sweep_json(const SweepResult& result) {
   const RenderSettings& job = result.job;
   Json doc{
       {"format", "dacrt-render-sweep"},
-      {"dacrt_version", dacrt_version()},
+      {"dacrt_version", output::dacrt_version()},
       {"scene", Json{{"name", result.scene_name}, {"source", result.scene_source}, {"triangles", result.triangles}}},
       {"job", Json{{"width", job.width},
                    {"height", job.height},

@@ -23,7 +23,7 @@ add_library(dacrt_service_core STATIC
   core/worker_pool.cpp
 )
 target_include_directories(dacrt_service_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::cli dacrt::render
+target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::output dacrt::render
   PRIVATE nlohmann_json::nlohmann_json)
 add_library(dacrt::service_core ALIAS dacrt_service_core)
 

@@ -1,6 +1,6 @@
 #include "server/core/job_outputs.h"
 
-#include "cli/render_output.h"
+#include "output/render_output.h"
 #include "image/image_io.h"
 #include "render/render_statistics_json.h"
 #include "server/core/durable_file.h"
@@ -29,8 +29,8 @@ void write_job_outputs(const std::filesystem::path& job_folder, const RenderScen
   const std::filesystem::path png = output_path(job_folder, v1::OUTPUT_KIND_PREVIEW_PNG);
   const std::filesystem::path stats = output_path(job_folder, v1::OUTPUT_KIND_STATS_JSON);
   // As cli/render_command.cpp's write_outputs: the same metadata, exposure and report.
-  cli::write_render_exr(exr.string(), result,
-                        cli::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0));
+  output::write_render_exr(exr.string(), result,
+                        output::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0));
   write_png_preview(png.string(), result.color, 0.f);
   write_file_durably(stats, render_report_json(scene, settings, result));
   sync_file(exr);

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <new>
 
-#include "cli/scene_hash.h"
+#include "output/scene_hash.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_render_scene_loader.h"
 #include "server/core/api_error.h"
@@ -87,7 +87,7 @@ SceneStore::SceneStore(std::filesystem::path scenes_folder, std::filesystem::pat
       cache_capacity_(size_t(std::max(0, cache_capacity))),
       limits_(limits) {
   RenderScene cornell = make_cornell_box();
-  cornell_hash_ = cli::scene_hash(kBuiltinSceneId, cornell);
+  cornell_hash_ = output::scene_hash(kBuiltinSceneId, cornell);
   SceneIdentity identity{kBuiltinSceneId, kBuiltinSceneId, true, 0, rfc3339_now()};
   scenes_[kBuiltinSceneId] = Stored{describe_scene(cornell, identity), {}};
   cornell_ = std::make_shared<const RenderScene>(std::move(cornell));
@@ -150,7 +150,7 @@ UploadResult SceneStore::upload(const std::vector<UploadedFile>& files) {
   }
   for (std::string& warning : scene.warnings) warning = without_folder(warning, staging.path());
   scene.source = scene_file.name;  // what the EXR's dacrt/scene says: the client's name, not a server path
-  const std::string id = strip_hash_prefix(cli::scene_hash(scene_path.string(), scene));
+  const std::string id = strip_hash_prefix(output::scene_hash(scene_path.string(), scene));
 
   std::lock_guard lock(mutex_);
   if (const auto found = scenes_.find(id); found != scenes_.end()) return {found->second.scene, false};

@@ -36,7 +36,7 @@ int hex_value(char c) {
 }
 
 /// RFC 3986 percent-decoding (glTF 2.0 §3.3: URIs are references, "%20" is a space). A '+' is refused, not
-/// decoded: tinygltf reads it as a space, cli::scene_hash as '+', so a name with one would be hashed from one file
+/// decoded: tinygltf reads it as a space, output::scene_hash as '+', so a name with one would be hashed from one file
 /// and loaded from another. A '%' without two hex digits is refused too.
 std::string decode_uri(const std::string& uri, const std::string& field) {
   std::string out;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/sha256.h"
+#include "output/sha256.h"
 #include "server/core/message_text.h"
 #include "tests/server/core/backend_fixture.h"
 #include "tests/server/support/test_gltf.h"
@@ -15,7 +15,7 @@
 namespace dacrt::server::testing {
 namespace {
 
-std::string sha256_of(const std::string& bytes) { return cli::sha256_hex(bytes.data(), bytes.size()); }
+std::string sha256_of(const std::string& bytes) { return output::sha256_hex(bytes.data(), bytes.size()); }
 
 /// The test .gltf with its first buffer's URI replaced.
 std::string gltf_with_buffer_uri(const std::string& uri, std::string* bin) {
@@ -84,7 +84,7 @@ TEST(BackendScenes, GltfWithBinIsHashedLikeDacrtRender) {
   Backend backend(test_config(data.path()));
   std::string bin;
   const std::string gltf = make_test_gltf("scene data.bin", &bin);
-  // The .gltf's bytes, then its buffers' (cli::scene_hash's rule).
+  // The .gltf's bytes, then its buffers' (output::scene_hash's rule).
   const std::string expected = sha256_of(gltf + bin);
   nlohmann::json doc = nlohmann::json::parse(gltf);
   doc["buffers"][0]["uri"] = "scene%20data.bin";  // URIs are percent-encoded

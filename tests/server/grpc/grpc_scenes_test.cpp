@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cli/sha256.h"
+#include "output/sha256.h"
 #include "tests/server/grpc/grpc_test_client.h"
 #include "tests/server/support/test_gltf.h"
 
@@ -29,7 +29,7 @@ TEST_F(GrpcScenes, GlbUploadedInChunksIsStoredUnderItsSha256) {
   v1::Scene scene;
   const grpc::Status status = upload_scene(stub(), *call_context(), {{"two-boxes.glb", glb}}, chunk_bytes, &scene);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_EQ(scene.id(), cli::sha256_hex(glb.data(), glb.size()));
+  EXPECT_EQ(scene.id(), output::sha256_hex(glb.data(), glb.size()));
   EXPECT_EQ(scene.name(), "two-boxes.glb");
   EXPECT_FALSE(scene.builtin());
   EXPECT_EQ(scene.triangles(), 14u);  // the quad floor and the box
@@ -61,7 +61,7 @@ TEST_F(GrpcScenes, GltfWithItsBufferIsOneSceneHashedOverBothFiles) {
       upload_scene(stub(), *call_context(), {{"two-boxes.gltf", gltf}, {"geometry.bin", bin}}, 64, &scene);
   ASSERT_TRUE(status.ok()) << status.error_message();
   const std::string both = gltf + bin;
-  EXPECT_EQ(scene.id(), cli::sha256_hex(both.data(), both.size()));
+  EXPECT_EQ(scene.id(), output::sha256_hex(both.data(), both.size()));
   EXPECT_EQ(scene.name(), "two-boxes.gltf");
   EXPECT_EQ(scene.triangles(), 14u);
   EXPECT_EQ(scene.size_bytes(), both.size());

@@ -1,4 +1,4 @@
-#include "cli/scene_hash.h"
+#include "output/scene_hash.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/sha256.h"
+#include "output/sha256.h"
 
-namespace dacrt::cli {
+namespace dacrt::output {
 namespace {
 
 bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
@@ -133,4 +133,4 @@ std::string scene_hash(const std::string& name_or_path, const RenderScene& scene
   return "sha256:" + hash.finish_hex();
 }
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

@@ -5,7 +5,7 @@
 
 #include "scene/render_scene.h"
 
-namespace dacrt::cli {
+namespace dacrt::output {
 
 /// "sha256:" + 64 hex digits.
 /// - A .glb or .gltf file: SHA-256 of the file's bytes (so `sha256sum scene.glb` gives the same digits); for a
@@ -20,4 +20,4 @@ std::string scene_hash(const std::string& name_or_path, const RenderScene& scene
 /// Whether the scene argument names a glTF file (ends in .gltf or .glb, any case), the loader's own rule.
 bool is_gltf_path(const std::string& name_or_path);
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

@@ -7,7 +7,7 @@
 #include "image/image_io.h"
 #include "render/renderer.h"
 
-namespace dacrt::cli {
+namespace dacrt::output {
 
 /// The EXR header attributes in our "dacrt/" namespace (OpenEXR has no standard render-time attribute):
 /// dacrt/method, dacrt/sceneHash, dacrt/scene, dacrt/seed (a string: seeds are 64-bit, EXR ints 32), dacrt/version
@@ -25,4 +25,4 @@ void write_text_file(const std::string& path, const std::string& text);
 /// The program's version (the CMake project version).
 std::string dacrt_version();
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

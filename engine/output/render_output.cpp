@@ -1,4 +1,4 @@
-#include "cli/render_output.h"
+#include "output/render_output.h"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace dacrt::cli {
+namespace dacrt::output {
 
 std::string dacrt_version() { return DACRT_VERSION; }
 
@@ -71,4 +71,4 @@ void write_text_file(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

@@ -1,10 +1,10 @@
-#include "cli/sha256.h"
+#include "output/sha256.h"
 
 #include <openssl/evp.h>
 
 #include <stdexcept>
 
-namespace dacrt::cli {
+namespace dacrt::output {
 
 struct Sha256::Context {
   EVP_MD_CTX* md = nullptr;
@@ -46,4 +46,4 @@ std::string sha256_hex(const void* data, size_t size) {
   return hash.finish_hex();
 }
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "cli/scene_hash.h"
-#include "cli/sha256.h"
+#include "output/scene_hash.h"
+#include "output/sha256.h"
 #include "cli/cli_test_support.h"
 
-namespace dacrt::cli {
+namespace dacrt::output {
 namespace {
 
 TEST(Sha256, NistExampleDigests) {
@@ -68,4 +68,4 @@ TEST(SceneHash, BuiltinScenesHashTheirContent) {
 }
 
 }  // namespace
-}  // namespace dacrt::cli
+}  // namespace dacrt::output

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-namespace dacrt::cli {
+namespace dacrt::output {
 
 class Sha256 {
  public:
@@ -26,4 +26,4 @@ class Sha256 {
 /// The digest of a byte string in one call.
 std::string sha256_hex(const void* data, size_t size);
 
-}  // namespace dacrt::cli
+}  // namespace dacrt::output
