@@ -12,6 +12,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# `cmake --install build --prefix P` puts the three programs in P/bin (each directory's install() rules). They
+# are linked against the project's static libraries, so the Debian packages they link are all they need at run
+# time (the Docker runtime stage's list); the service serves no files from disk.
+include(GNUInstallDirs)
+
 option(DACRT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DACRT_BUILD_BENCH "Build dacrt-bench" ON)
 # The default build runs on any x86-64 machine: the hot kernels are compiled once per ISA and picked at run time
@@ -24,6 +29,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(OpenSSL REQUIRED)
+# The three programs' command lines (header-only; Debian's libcli11-dev ships CLI11Config.cmake).
+find_package(CLI11 CONFIG REQUIRED)
 # The service (server/, proto/): protobuf has no CMake package file in Debian, so CMake's FindProtobuf module
 # finds it; gRPC ships gRPCConfig.cmake; cpp-httplib ships a pkg-config file.
 find_package(Protobuf REQUIRED)
@@ -36,6 +43,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
 add_subdirectory(engine)
+add_subdirectory(command_line)
 add_subdirectory(cli)
 add_subdirectory(proto)
 add_subdirectory(server)

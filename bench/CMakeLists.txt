@@ -18,8 +18,9 @@ add_library(dacrt_bench_core STATIC
   mismatch_report.cpp
 )
 target_include_directories(dacrt_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine nlohmann_json::nlohmann_json)
+target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine nlohmann_json::nlohmann_json PRIVATE dacrt::command_line)
 add_library(dacrt::bench ALIAS dacrt_bench_core)
 
 add_executable(dacrt-bench main.cpp)
 target_link_libraries(dacrt-bench PRIVATE dacrt::bench)
+install(TARGETS dacrt-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,6 +3,7 @@
 add_library(dacrt_cli STATIC
   render_options.cpp
   render_command.cpp
+  render_estimate.cpp
   progress_bar.cpp
   interrupt.cpp
   sweep.cpp
@@ -10,10 +11,11 @@ add_library(dacrt_cli STATIC
 )
 # Headers are included as "cli/...", beside the engine's own include root.
 target_include_directories(dacrt_cli PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(dacrt_cli PUBLIC dacrt::render dacrt::output PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(dacrt_cli PUBLIC dacrt::render dacrt::output PRIVATE dacrt::command_line nlohmann_json::nlohmann_json)
 add_library(dacrt::cli ALIAS dacrt_cli)
 
 add_executable(dacrt-render
   dacrt_render_main.cpp
 )
 target_link_libraries(dacrt-render PRIVATE dacrt::cli)
+install(TARGETS dacrt-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 
 #include "cli/interrupt.h"
 #include "cli/progress_bar.h"
+#include "cli/render_estimate.h"
 #include "output/render_output.h"
 #include "output/scene_hash.h"
 #include "cli/sweep.h"
@@ -57,6 +58,32 @@ RenderResult render_with_progress(const RenderScene& scene, const RenderSettings
                  static_cast<unsigned long long>(result.statistics.nonfinite_pixels));
   }
   return result;
+}
+
+/// Where the camera is and where it came from, as options the user can edit and pass back (a model whose
+/// bounds include a large invisible ground is framed too far away; this is where to start from).
+void print_camera(const RenderScene& scene, const RenderSettings& s) {
+  const CameraPose pose = choose_camera(scene, s);
+  const std::string source = s.camera_pose      ? "as given"
+                             : s.camera >= 0    ? "the scene's camera " + std::to_string(s.camera)
+                             : !scene.cameras.empty() ? std::string("the scene's first camera")
+                                                      : std::string("automatic: framed to fit the scene's bounds");
+  std::printf("camera (%s): %s\n", source.c_str(), camera_as_options(pose).c_str());
+  std::fflush(stdout);
+}
+
+/// Before a render of many samples: a probe render says how long it will take, printed when that is long.
+void print_estimate(const RenderScene& scene, const RenderSettings& s) {
+  const std::optional<RenderSettings> probe = estimate_probe_settings(s);
+  if (!probe) return;
+  const RenderResult measured = render(scene, *probe);
+  const double seconds = estimated_seconds(measured.statistics, job_samples(*probe), job_samples(s));
+  if (seconds < kEstimateWorthSayingSeconds) return;
+  std::fprintf(stderr,
+               "dacrt-render: %.3g samples (%d x %d x %d spp, %d bounces); a %d x %d x 1 spp probe took %.2f s, so "
+               "expect about %s (Ctrl-C cancels)\n",
+               double(job_samples(s)), s.width, s.height, s.spp, s.bounces, probe->width, probe->height,
+               measured.statistics.total_ms / 1000.0, duration_text(seconds).c_str());
 }
 
 /// Writes what was asked for and returns the names written, for the summary.
@@ -118,6 +145,8 @@ int run_render(const RenderOptions& options) {
   const RenderScene scene = load_scene_with_warnings(options.scene);
   // Hashed right after loading, so the hash describes the bytes that were rendered even if the file changes later.
   const std::string hash = output::scene_hash(options.scene, scene);
+  print_camera(scene, settings);
+  print_estimate(scene, settings);
   const RenderResult result = render_with_progress(scene, settings, options.progress, "dacrt-render:");
   std::optional<ImageDifference> difference;
   if (reference) difference = compare_images(result.color, *reference);

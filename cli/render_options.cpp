@@ -2,58 +2,28 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <set>
 #include <stdexcept>
 #include <thread>
 
+#include "command_line/command_line_parser.h"
+#include "command_line/option_checks.h"
+#include "render/job_limits.h"
+
 namespace dacrt::cli {
 namespace {
 
+using command_line::add_integer;
+
 // The renderer's own limits (render(): validate_settings), so that the message names the option.
 constexpr int kMaxImageSize = 16384, kMaxSpp = 65536, kMaxBounces = 64;
-
-template <typename Int>
-Int parse_integer(const std::string& option, const std::string& text, Int lo, Int hi) {
-  Int value{};
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec == std::errc::result_out_of_range) {
-    throw std::invalid_argument(option + ": '" + text + "' is " + (text.empty() ? "empty" : "out of range") +
-                                ", expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  if (ec != std::errc() || ptr != end) throw std::invalid_argument(option + ": '" + text + "' is not an integer");
-  if (value < lo || value > hi) {
-    throw std::invalid_argument(option + ": " + text + " is out of range [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
-  }
-  return value;
-}
-
-float parse_float(const std::string& option, const std::string& text) {
-  float value = 0.f;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-    throw std::invalid_argument(option + ": '" + text + "' is not a finite number");
-  }
-  return value;
-}
-
-std::vector<std::string> split_commas(const std::string& option, const std::string& text) {
-  std::vector<std::string> items;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (items.back().empty()) throw std::invalid_argument(option + ": empty item in '" + text + "'");
-    if (comma == std::string::npos) return items;
-    start = comma + 1;
-  }
-}
+// The renderer's ceiling on width * height * spp, the most --max-samples may ask for.
+constexpr uint64_t kMaxPixelSamples = uint64_t(kMaxImageSize) * kMaxImageSize * kMaxSpp;
 
 bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
   if (text.size() < suffix.size()) return false;
@@ -61,12 +31,20 @@ bool ends_with_ignoring_case(const std::string& text, const std::string& suffix)
                     [](char a, char b) { return std::tolower(uint8_t(a)) == std::tolower(uint8_t(b)); });
 }
 
-std::string require_suffix(const std::string& option, const std::string& path, const std::string& suffix) {
-  if (path.empty()) throw std::invalid_argument(option + ": empty file name");
-  if (!ends_with_ignoring_case(path, suffix)) {
-    throw std::invalid_argument(option + ": '" + path + "' must end in " + suffix);
-  }
-  return path;
+/// A file name, not empty, ending in one of `suffixes` (none: any name).
+CLI::Validator file_name(std::vector<std::string> suffixes = {}) {
+  return CLI::Validator(
+      [suffixes](std::string& path) -> std::string {
+        if (path.empty()) return "empty file name";
+        if (suffixes.empty()) return "";
+        for (const std::string& suffix : suffixes) {
+          if (ends_with_ignoring_case(path, suffix)) return "";
+        }
+        std::string allowed = suffixes[0];
+        for (size_t i = 1; i < suffixes.size(); ++i) allowed += " or " + suffixes[i];
+        return "'" + path + "' must end in " + allowed;
+      },
+      "");
 }
 
 /// The methods a render can use; "naive" is brute force (every ray against every triangle), for tiny scenes.
@@ -75,26 +53,29 @@ const std::vector<std::string>& known_methods() {
   return methods;
 }
 
-std::string parse_method(const std::string& option, const std::string& text) {
+std::string method_problem(const std::string& text) {
   const auto& known = known_methods();
-  if (std::find(known.begin(), known.end(), text) == known.end()) {
-    throw std::invalid_argument(option + ": unknown method '" + text + "' (expected afra, ours, embree or naive)");
-  }
-  return text;
+  if (std::find(known.begin(), known.end(), text) != known.end()) return "";
+  return "unknown method '" + text + "' (expected afra, ours, embree or naive)";
 }
 
 /// "R,G,B" or a single grey value; radiance, so never negative.
 Vec3f parse_environment(const std::string& option, const std::string& text) {
-  const std::vector<std::string> parts = split_commas(option, text);
+  const std::vector<std::string> parts = command_line::split_list(option, text);
   if (parts.size() != 1 && parts.size() != 3) {
     throw std::invalid_argument(option + ": expected R,G,B (or one grey value), got '" + text + "'");
   }
   float rgb[3];
   for (int c = 0; c < 3; ++c) {
-    rgb[c] = parse_float(option, parts[parts.size() == 1 ? 0 : c]);
+    rgb[c] = command_line::parse_finite_float(option, parts[parts.size() == 1 ? 0 : c]);
     if (rgb[c] < 0.f) throw std::invalid_argument(option + ": radiance must not be negative, got '" + text + "'");
   }
   return Vec3f{rgb[0], rgb[1], rgb[2]};
+}
+
+Vec3f parse_point(const std::string& option, const std::string& text) {
+  const std::vector<float> xyz = command_line::parse_finite_triple(option, text);
+  return Vec3f{xyz[0], xyz[1], xyz[2]};
 }
 
 int logical_cpus() {
@@ -103,195 +84,311 @@ int logical_cpus() {
 }
 
 /// Options that only mean something with --sweep, for the error when one comes without it.
-const std::set<std::string>& sweep_only_options() {
-  static const std::set<std::string> options{"--spp-max", "--bounces-max", "--methods", "--reference-spp",
-                                             "--repeat", "--sweep-out"};
+const std::vector<std::string>& sweep_only_options() {
+  static const std::vector<std::string> options{"--spp-max", "--bounces-max", "--methods", "--reference-spp",
+                                                "--repeat", "--sweep-out"};
   return options;
+}
+
+/// What the command line holds as text until it is checked as a whole (lists, vectors, the camera).
+struct RawArguments {
+  std::vector<std::string> scenes;
+  std::string environment, methods, eye, target, up;
+  float fov = CameraPose{}.vertical_fov_degrees;
+};
+
+const char* kUsage =
+    "usage: dacrt-render [SCENE] [options] --out OUT.exr | --stats STATS.json | --preview OUT.png\n"
+    "       dacrt-render [SCENE] --sweep --sweep-out OUT.csv|OUT.json [sweep options] [job options]\n"
+    "\n"
+    "Path-traces SCENE with divide-and-conquer ray tracing and writes an EXR, a PNG preview and JSON statistics.\n"
+    "SCENE: a .gltf or .glb file, or a built-in scene: cornell (the default), hall, atrium, terrain.";
+
+const char* kFooter =
+    "Jobs above dacrt-server's default limits (8192 pixels a side, 2^28 = 268435456 samples in all, 32 bounces)\n"
+    "are refused unless --max-samples or --allow-large raises them; a render expected to take more than about\n"
+    "10 s first prints an estimate from a short probe render.\n"
+    "Exit status: 0 on success, 2 for bad arguments, 1 for errors in the scene, images or rendering,\n"
+    "130 when interrupted (Ctrl-C cancels the render at once, wherever it is).";
+
+/// Declares every option of dacrt-render on `app`, bound to `o` and `raw`; the defaults --help shows are the
+/// values they hold now.
+void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
+  RenderSettings& s = o.settings;
+  command_line::configure_app(app, kUsage, kFooter);
+  app.add_option("SCENE", raw.scenes, "a .gltf or .glb file, or a built-in scene name (default: cornell)")
+      ->option_text(" ");
+  app.add_flag("-h,--help", o.help, "print this help and exit");
+  app.add_flag("--version", o.version, "print the version and exit");
+
+  const std::string job = "Job";
+  add_integer(app, "--width", s.width, 1, kMaxImageSize, "W", "image width in pixels")->group(job);
+  add_integer(app, "--height", s.height, 1, kMaxImageSize, "H", "image height in pixels")->group(job);
+  add_integer(app, "--spp", s.spp, 1, kMaxSpp, "N", "samples per pixel")->group(job);
+  add_integer(app, "--bounces", s.bounces, 0, kMaxBounces, "B",
+              "maximum path depth; 0 shows emitters and the environment only")
+      ->group(job);
+  app.add_option("--method", s.method,
+                 "afra (Afra 2012), ours (Nabata et al. 2013), embree (Embree 3), naive (brute force,\n"
+                 "tiny scenes only); the same seed gives the same image with afra, ours and naive")
+      ->check(CLI::Validator(method_problem, ""))
+      ->option_text("M")
+      ->capture_default_str()
+      ->group(job);
+  add_integer<uint64_t>(app, "--seed", s.seed, 0, std::numeric_limits<uint64_t>::max(), "S",
+                        "seed of every random decision; the image does not depend on --threads")
+      ->group(job);
+  add_integer(app, "--threads", s.threads, 0, 4096, "T", "worker threads, 0 = every logical CPU")->group(job);
+  add_integer(app, "--camera", s.camera, -1, std::numeric_limits<int>::max(), "I",
+              "the scene's camera I (0-based); -1 = its first, or a camera framing the scene")
+      ->group(job);
+  app.add_option("--environment", raw.environment,
+                 "constant environment radiance R,G,B, linear (or one grey value; default 0)")
+      ->option_text("R,G,B")
+      ->group(job);
+  app.add_option("--environment-map", s.environment_map,
+                 "an equirectangular image (EXR, HDR, PNG), scaled by --environment when given")
+      ->check(file_name())
+      ->option_text("F")
+      ->group(job);
+  app.add_flag("--aovs", s.aovs,
+               "also write albedo.R/G/B, N.X/Y/Z (world-space shading normal) and Z (distance) channels")
+      ->group(job);
+  app.add_flag("--force-all-effects", s.force_all_effects,
+               "build every shading stage even where the scene does not need it")
+      ->group(job);
+  add_integer<uint64_t>(app, "--max-paths-per-wave", s.max_paths_per_wave, 1, uint64_t(1) << 32, "N",
+                        "paths traced together; bounds memory, never changes the image")
+      ->group(job);
+  add_integer(app, "--bins", s.dacrt.bin_count, 2, 64, "K", "DACRT: SAH bins per node")->group(job);
+  add_integer(app, "--leaf-rays", s.dacrt.leaf_max_rays, 1, 1 << 20, "N", "DACRT: rays of a leaf")->group(job);
+  add_integer(app, "--leaf-triangles", s.dacrt.leaf_max_triangles, 2, 1 << 20, "N", "DACRT: triangles of a leaf")
+      ->group(job);
+  app.add_flag("--allow-large", o.allow_large,
+               "lift the default limits on the job (see below); only the renderer's own maxima remain")
+      ->group(job);
+  add_integer<uint64_t>(app, "--max-samples", o.max_samples, 1, kMaxPixelSamples, "N",
+                        "allow width x height x spp up to N instead of 2^28")
+      ->default_str("")
+      ->group(job);
+
+  const std::string camera = "Free camera (the service's camera.pose)";
+  app.add_option("--eye", raw.eye, "where the camera is; with --target, replaces the scene's camera")
+      ->option_text("X,Y,Z")
+      ->group(camera);
+  app.add_option("--target", raw.target, "the point it looks at (must differ from --eye)")
+      ->option_text("X,Y,Z")
+      ->group(camera);
+  app.add_option("--up", raw.up, "which way is up in the image (default 0,1,0; not parallel to the view)")
+      ->option_text("X,Y,Z")
+      ->group(camera);
+  app.add_option("--fov", raw.fov, "vertical field of view in degrees, in (0, 180)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            const std::string problem = command_line::number_problem(text, 0, 180);
+            if (!problem.empty()) return problem;
+            // As the float the camera uses: 179.9999999 is 180, 1e-50 is 0.
+            const float degrees = std::strtof(text.c_str(), nullptr);
+            return degrees > 0.f && degrees < 180.f ? std::string() : text + " is outside (0, 180) degrees";
+          },
+          ""))
+      ->option_text("DEG")
+      ->capture_default_str()
+      ->group(camera);
+
+  const std::string files = "Outputs";
+  app.add_option("--out", o.out_path,
+                 "the image: RGBA float EXR with dacrt/* metadata (method, spp, bounces, seed, sceneHash,\n"
+                 "renderTimeSeconds, version)")
+      ->check(file_name({".exr"}))
+      ->option_text("F")
+      ->group(files);
+  app.add_option("--stats", o.stats_path, "statistics as JSON (schema: README, \"dacrt-render statistics\")")
+      ->check(file_name())
+      ->option_text("F")
+      ->group(files);
+  app.add_option("--preview", o.preview_path, "a tone-mapped sRGB PNG")
+      ->check(file_name({".png"}))
+      ->option_text("F")
+      ->group(files);
+  app.add_option("--exposure", o.preview_exposure, "stops the preview is brightened by before tone mapping")
+      ->check(command_line::number_in(-64, 64))
+      ->option_text("STOPS")
+      ->capture_default_str()
+      ->group(files);
+  app.add_option("--reference", o.reference_path,
+                 "an EXR of the same size: RMSE, relative MSE and PSNR against it go into the statistics")
+      ->check(file_name())
+      ->option_text("F")
+      ->group(files);
+  app.add_flag("--progress", o.progress, "show progress even when stderr is not a terminal (one line per phase)")
+      ->group(files);
+
+  const std::string sweep = "Sweep (what accuracy costs in time)";
+  app.add_flag("--sweep", o.sweep.enabled,
+               "render a reference once (first method, --reference-spp samples, --bounces-max bounces;\n"
+               "or read it from --reference), then every method at spp 1, 2, 4 ... N and bounces\n"
+               "0 ... B, and tabulate time against error")
+      ->group(sweep);
+  add_integer(app, "--spp-max", o.sweep.spp_max, 1, kMaxSpp, "N", "the series' largest spp (default: --spp)")
+      ->default_str("")
+      ->group(sweep);
+  add_integer(app, "--bounces-max", o.sweep.bounces_max, 0, kMaxBounces, "B",
+              "the series' largest bounces (default: --bounces)")
+      ->default_str("")
+      ->group(sweep);
+  app.add_option("--methods", raw.methods, "comma-separated; the reference is rendered with the first")
+      ->option_text("L")
+      ->default_str("afra,ours,embree")
+      ->group(sweep);
+  add_integer(app, "--reference-spp", o.sweep.reference_spp, 2, kMaxSpp, "M",
+              "samples of the reference (default: 16 x --spp-max); must exceed --spp-max")
+      ->default_str("")
+      ->group(sweep);
+  add_integer(app, "--repeat", o.sweep.repeat, 1, 100, "R",
+              "render each row R times and report the fastest (timings on a busy machine)")
+      ->group(sweep);
+  app.add_option("--sweep-out", o.sweep.outputs,
+                 "the table, .csv or .json (give it twice for both); --out/--stats/--preview then\n"
+                 "describe the reference render")
+      ->check(file_name({".csv", ".json"}))
+      ->option_text("F")
+      ->expected(1)  // one file per --sweep-out, so that a SCENE after it stays the scene
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group(sweep);
+}
+
+/// The free camera: --eye and --target together, --up and --fov only with them, never with --camera, and a pose
+/// the camera can use (the renderer's own check, find_camera_pose_problem).
+void resolve_camera(const CLI::App& app, const RawArguments& raw, RenderSettings& s) {
+  const bool eye = app.count("--eye") > 0, target = app.count("--target") > 0;
+  if (!eye && !target) {
+    for (const char* option : {"--up", "--fov"}) {
+      if (app.count(option)) throw std::invalid_argument(std::string(option) + " needs --eye and --target");
+    }
+    return;
+  }
+  if (!eye) throw std::invalid_argument("--target needs --eye (where the camera looks from)");
+  if (!target) throw std::invalid_argument("--eye needs --target (the point the camera looks at)");
+  if (app.count("--camera")) {
+    throw std::invalid_argument("--camera: give the scene's camera I or --eye/--target, not both");
+  }
+  CameraPose pose;
+  pose.eye = parse_point("--eye", raw.eye);
+  pose.target = parse_point("--target", raw.target);
+  if (app.count("--up")) pose.up = parse_point("--up", raw.up);
+  pose.vertical_fov_degrees = raw.fov;
+  if (const auto problem = find_camera_pose_problem(pose, {"--eye", "--target", "--up", "--fov"})) {
+    throw std::invalid_argument(problem->field + ": " + problem->message);
+  }
+  s.camera_pose = pose;
+}
+
+/// "16384 x 16384 x 65536 = 1.76e+13"
+std::string samples_text(uint64_t width, uint64_t height, uint64_t spp) {
+  char product[32];
+  std::snprintf(product, sizeof product, "%.3g", double(width) * double(height) * double(spp));
+  return std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(spp) + " = " + product;
+}
+
+/// The server's default limits (render/job_limits.h) unless --allow-large lifts them or --max-samples moves the
+/// one on samples. A sweep is checked at its largest render, the reference.
+void check_job_limits(const RenderOptions& o) {
+  if (o.allow_large) {
+    if (o.max_samples > 0) throw std::invalid_argument("--max-samples: --allow-large already lifts every limit");
+    return;
+  }
+  const JobLimits limits = kDefaultJobLimits;
+  const std::string raise = "; give --allow-large to render it anyway";
+  const RenderSettings& s = o.settings;
+  const auto check_at_most = [&](const char* option, int64_t value, int64_t limit) {
+    if (value > limit) {
+      throw std::invalid_argument(std::string(option) + ": " + std::to_string(value) + " is above " +
+                                  std::to_string(limit) + ", the default limit (dacrt-server's too)" + raise);
+    }
+  };
+  check_at_most("--width", s.width, limits.max_image_side);
+  check_at_most("--height", s.height, limits.max_image_side);
+  const bool rendered_reference = o.sweep.enabled && o.reference_path.empty();
+  const int spp = !o.sweep.enabled    ? s.spp
+                  : rendered_reference ? std::max(o.sweep.reference_spp, o.sweep.spp_max)
+                                       : o.sweep.spp_max;
+  const int bounces = o.sweep.enabled ? o.sweep.bounces_max : s.bounces;
+  const char* spp_option = rendered_reference ? "--reference-spp" : o.sweep.enabled ? "--spp-max" : "--spp";
+  check_at_most(spp_option, spp, limits.max_spp);
+  check_at_most(o.sweep.enabled ? "--bounces-max" : "--bounces", bounces, limits.max_bounces);
+  const uint64_t samples = uint64_t(s.width) * uint64_t(s.height) * uint64_t(spp);
+  const uint64_t max_samples = o.max_samples > 0 ? o.max_samples : limits.max_pixel_samples;
+  if (samples > max_samples) {
+    throw std::invalid_argument(
+        std::string("--width x --height x ") + spp_option + ": " + samples_text(s.width, s.height, spp) +
+        " samples are above " + std::to_string(max_samples) +
+        (o.max_samples > 0 ? " (--max-samples)" : " (2^28, the default limit; dacrt-server's too)") +
+        "; give --max-samples N or --allow-large to render it anyway");
+  }
 }
 
 }  // namespace
 
+std::string camera_as_options(const CameraPose& pose) {
+  const auto number = [](float v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", double(v));  // 9 significant digits round-trip any float
+    return std::string(text);
+  };
+  const auto triple = [&](const Vec3f& v) { return number(v.x) + "," + number(v.y) + "," + number(v.z); };
+  return "--eye " + triple(pose.eye) + " --target " + triple(pose.target) + " --up " + triple(pose.up) + " --fov " +
+         number(pose.vertical_fov_degrees);
+}
+
 std::string render_usage() {
-  return
-      "usage: dacrt-render [SCENE] [--width W] [--height H] [--spp N] [--bounces B]\n"
-      "                    [--method afra|ours|embree|naive] [--seed S] [--threads T] [--camera I]\n"
-      "                    [--out OUT.exr] [--stats STATS.json] [--preview OUT.png] [--reference REF.exr]\n"
-      "                    [--environment R,G,B] [--environment-map FILE] [--aovs] [--force-all-effects]\n"
-      "                    [--exposure STOPS] [--progress] [--bins K] [--leaf-rays N] [--leaf-triangles N]\n"
-      "                    [--max-paths-per-wave N]\n"
-      "       dacrt-render [SCENE] --sweep --sweep-out OUT.csv|OUT.json [--spp-max N] [--bounces-max B]\n"
-      "                    [--methods afra,ours,embree] [--reference-spp M] [--repeat R] [job options]\n"
-      "\n"
-      "Path-traces SCENE with divide-and-conquer ray tracing and writes an EXR, a PNG preview and JSON statistics.\n"
-      "  SCENE           a .gltf or .glb file, or a built-in scene: cornell (the default), hall, atrium, terrain\n"
-      "  --width W, --height H   image size in pixels (default 512 x 512)\n"
-      "  --spp N         samples per pixel (default 16)\n"
-      "  --bounces B     maximum path depth; 0 shows emitters and the environment only (default 4)\n"
-      "  --method M      afra (Afra 2012), ours (Nabata et al. 2013), embree (Embree 3), naive (brute force,\n"
-      "                  tiny scenes only); the same seed gives the same image with afra, ours and naive\n"
-      "  --seed S        seed of every random decision (default 1); the image does not depend on --threads\n"
-      "  --threads T     worker threads; 0 = every logical CPU (default 0)\n"
-      "  --camera I      the scene's camera I (0-based); -1 = its first, or a camera framing the scene (default -1)\n"
-      "  --out F         the image: RGBA float EXR with dacrt/* metadata (method, spp, bounces, seed, sceneHash,\n"
-      "                  renderTimeSeconds, version)\n"
-      "  --stats F       statistics as JSON (schema: README, \"dacrt-render statistics\")\n"
-      "  --preview F     a tone-mapped sRGB PNG; --exposure STOPS brightens it first (default 0)\n"
-      "  --reference F   an EXR of the same size: RMSE, relative MSE and PSNR against it go into the statistics\n"
-      "  --environment R,G,B     constant environment radiance, linear RGB (or one grey value; default 0)\n"
-      "  --environment-map F     an equirectangular image (EXR, HDR, PNG), scaled by --environment when given\n"
-      "  --aovs          also write albedo.R/G/B, N.X/Y/Z (world-space shading normal) and Z (distance) channels\n"
-      "  --force-all-effects     build every shading stage even where the scene does not need it\n"
-      "  --progress      show progress even when stderr is not a terminal (one line per phase)\n"
-      "  --bins K, --leaf-rays N, --leaf-triangles N   DACRT parameters (defaults 16, 8, 8)\n"
-      "  --max-paths-per-wave N  paths traced together (default 2^24); bounds memory, never changes the image\n"
-      "Sweep (what accuracy costs in time):\n"
-      "  --sweep         render a reference once (first method, --reference-spp samples, --bounces-max bounces;\n"
-      "                  or read it from --reference), then every method at spp 1, 2, 4 ... N and bounces\n"
-      "                  0 ... B, and tabulate time against error\n"
-      "  --spp-max N     default: --spp          --bounces-max B   default: --bounces\n"
-      "  --methods L     default: afra,ours,embree\n"
-      "  --reference-spp M   default: 16 * N; must exceed N\n"
-      "  --repeat R      render each row R times and report the fastest (default 1; timings on a busy machine)\n"
-      "  --sweep-out F   the table, .csv or .json (give it twice for both); --out/--stats/--preview then\n"
-      "                  describe the reference render\n"
-      "  --help, --version\n"
-      "Exit status: 0 on success, 2 for bad arguments, 1 for errors in the scene, images or rendering,\n"
-      "130 when interrupted (Ctrl-C cancels the render at once, wherever it is).\n";
+  CLI::App app("", "dacrt-render");
+  RenderOptions defaults;
+  defaults.settings.threads = 0;  // what the command line starts from: 0 = every logical CPU
+  RawArguments raw;
+  add_options(app, defaults, raw);
+  return app.help();
 }
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
   RenderOptions o;
   o.settings.threads = 0;
-  std::set<std::string> seen;
-  bool scene_given = false, options_ended = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string option = args[i], value;
-    if (options_ended || option == "-" || !option.starts_with("-")) {
-      if (scene_given) {
-        throw std::invalid_argument("unexpected argument '" + option +
-                                    "': only one SCENE may be given (the first was '" + o.scene + "')");
-      }
-      if (option.empty()) throw std::invalid_argument("SCENE: empty scene name");
-      o.scene = option;
-      scene_given = true;
-      continue;
-    }
-    if (option == "--") {
-      options_ended = true;
-      continue;
-    }
-    bool has_inline_value = false;
-    if (const size_t eq = option.find('='); option.starts_with("--") && eq != std::string::npos) {
-      value = option.substr(eq + 1);
-      option = option.substr(0, eq);
-      has_inline_value = true;
-    }
-    // --sweep-out is the one option that may repeat: a CSV and a JSON of the same table.
-    if (!seen.insert(option).second && option != "--sweep-out") {
-      throw std::invalid_argument(option + " is given twice");
-    }
-    const auto take_value = [&]() -> std::string {
-      if (has_inline_value) return value;
-      if (i + 1 >= args.size()) throw std::invalid_argument(option + " needs a value");
-      return args[++i];
-    };
-    const auto no_value = [&]() {
-      if (has_inline_value) throw std::invalid_argument(option + " takes no value");
-    };
-    RenderSettings& s = o.settings;
-    if (option == "--help" || option == "-h") {
-      no_value();
-      o.help = true;
-    } else if (option == "--version") {
-      no_value();
-      o.version = true;
-    } else if (option == "--width") {
-      s.width = parse_integer(option, take_value(), 1, kMaxImageSize);
-    } else if (option == "--height") {
-      s.height = parse_integer(option, take_value(), 1, kMaxImageSize);
-    } else if (option == "--spp") {
-      s.spp = parse_integer(option, take_value(), 1, kMaxSpp);
-    } else if (option == "--bounces") {
-      s.bounces = parse_integer(option, take_value(), 0, kMaxBounces);
-    } else if (option == "--method") {
-      s.method = parse_method(option, take_value());
-    } else if (option == "--seed") {
-      s.seed = parse_integer<uint64_t>(option, take_value(), 0, std::numeric_limits<uint64_t>::max());
-    } else if (option == "--threads") {
-      s.threads = parse_integer(option, take_value(), 0, 4096);
-    } else if (option == "--camera") {
-      s.camera = parse_integer(option, take_value(), -1, std::numeric_limits<int>::max());
-    } else if (option == "--environment") {
-      s.environment = parse_environment(option, take_value());
-    } else if (option == "--environment-map") {
-      s.environment_map = take_value();
-      if (s.environment_map.empty()) throw std::invalid_argument(option + ": empty file name");
-    } else if (option == "--aovs") {
-      no_value();
-      s.aovs = true;
-    } else if (option == "--force-all-effects") {
-      no_value();
-      s.force_all_effects = true;
-    } else if (option == "--max-paths-per-wave") {
-      s.max_paths_per_wave = parse_integer<uint64_t>(option, take_value(), 1, uint64_t(1) << 32);
-    } else if (option == "--bins") {
-      s.dacrt.bin_count = parse_integer(option, take_value(), 2, 64);
-    } else if (option == "--leaf-rays") {
-      s.dacrt.leaf_max_rays = parse_integer(option, take_value(), 1, 1 << 20);
-    } else if (option == "--leaf-triangles") {
-      s.dacrt.leaf_max_triangles = parse_integer(option, take_value(), 2, 1 << 20);
-    } else if (option == "--out") {
-      o.out_path = require_suffix(option, take_value(), ".exr");
-    } else if (option == "--stats") {
-      o.stats_path = take_value();
-      if (o.stats_path.empty()) throw std::invalid_argument(option + ": empty file name");
-    } else if (option == "--preview") {
-      o.preview_path = require_suffix(option, take_value(), ".png");
-    } else if (option == "--exposure") {
-      o.preview_exposure = parse_float(option, take_value());
-      if (std::fabs(o.preview_exposure) > 64.f) throw std::invalid_argument(option + ": stops must be in [-64, 64]");
-    } else if (option == "--reference") {
-      o.reference_path = take_value();
-      if (o.reference_path.empty()) throw std::invalid_argument(option + ": empty file name");
-    } else if (option == "--progress") {
-      no_value();
-      o.progress = true;
-    } else if (option == "--sweep") {
-      no_value();
-      o.sweep.enabled = true;
-    } else if (option == "--spp-max") {
-      o.sweep.spp_max = parse_integer(option, take_value(), 1, kMaxSpp);
-    } else if (option == "--bounces-max") {
-      o.sweep.bounces_max = parse_integer(option, take_value(), 0, kMaxBounces);
-    } else if (option == "--methods") {
-      const std::string list = take_value();
-      for (const std::string& m : split_commas(option, list)) {
-        if (std::find(o.sweep.methods.begin(), o.sweep.methods.end(), m) != o.sweep.methods.end()) {
-          throw std::invalid_argument(option + ": '" + m + "' is given twice");
-        }
-        o.sweep.methods.push_back(parse_method(option, m));
-      }
-    } else if (option == "--reference-spp") {
-      o.sweep.reference_spp = parse_integer(option, take_value(), 2, kMaxSpp);
-    } else if (option == "--repeat") {
-      o.sweep.repeat = parse_integer(option, take_value(), 1, 100);
-    } else if (option == "--sweep-out") {
-      const std::string path = take_value();
-      if (!ends_with_ignoring_case(path, ".csv") && !ends_with_ignoring_case(path, ".json")) {
-        throw std::invalid_argument(option + ": '" + path + "' must end in .csv or .json");
-      }
-      o.sweep.outputs.push_back(path);
-    } else {
-      throw std::invalid_argument("unknown option '" + option + "' (see --help)");
-    }
+  RawArguments raw;
+  CLI::App app("", "dacrt-render");
+  add_options(app, o, raw);
+  command_line::parse_arguments(app, args);
+  if (raw.scenes.size() > 1) {
+    throw std::invalid_argument("unexpected argument '" + raw.scenes[1] +
+                                "': only one SCENE may be given (the first was '" + raw.scenes[0] + "')");
   }
+  if (!raw.scenes.empty()) {
+    if (raw.scenes[0].empty()) throw std::invalid_argument("SCENE: empty scene name");
+    o.scene = raw.scenes[0];
+  }
+  // --sweep-out is the one option that may repeat: a CSV and a JSON of the same table.
+  command_line::refuse_repeats(app, {"--sweep-out"});
   if (o.help || o.version) return o;
 
   if (o.settings.threads == 0) o.settings.threads = logical_cpus();
+  if (app.count("--environment")) o.settings.environment = parse_environment("--environment", raw.environment);
+  if (app.count("--methods")) {
+    for (const std::string& m : command_line::split_list("--methods", raw.methods)) {
+      if (std::find(o.sweep.methods.begin(), o.sweep.methods.end(), m) != o.sweep.methods.end()) {
+        throw std::invalid_argument("--methods: '" + m + "' is given twice");
+      }
+      if (const std::string problem = method_problem(m); !problem.empty()) {
+        throw std::invalid_argument("--methods: " + problem);
+      }
+      o.sweep.methods.push_back(m);
+    }
+  }
+  resolve_camera(app, raw, o.settings);
+
   SweepOptions& sw = o.sweep;
   if (!sw.enabled) {
     for (const std::string& option : sweep_only_options()) {
-      if (seen.count(option)) throw std::invalid_argument(option + " is only valid with --sweep");
+      if (app.count(option)) throw std::invalid_argument(option + " is only valid with --sweep");
     }
     if (o.out_path.empty() && o.stats_path.empty() && o.preview_path.empty()) {
       throw std::invalid_argument("nothing to write: give --out OUT.exr, --stats STATS.json or --preview OUT.png");
@@ -333,6 +430,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--bins/--leaf-rays/--leaf-triangles: ") + e.what());
   }
+  check_job_limits(o);
   return o;
 }
 

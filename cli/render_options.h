@@ -28,13 +28,17 @@ struct RenderOptions {
   float preview_exposure = 0;  ///< stops, applied before tone mapping
   std::string reference_path;  ///< .exr to compare against; with --sweep: used instead of rendering one
   bool progress = false;       ///< show progress on stderr even when it is not a terminal
+  /// Jobs above the server's default limits (render/job_limits.h) are refused unless one of these says otherwise.
+  bool allow_large = false;    ///< --allow-large: only the renderer's own maxima apply
+  uint64_t max_samples = 0;    ///< --max-samples N: width * height * spp up to N; 0: the default limit
   SweepOptions sweep;
   bool help = false;
   bool version = false;
 };
 
-/// Parses argv[1..]. Throws std::invalid_argument whose message names the bad argument and what is wrong with it.
-/// Checks only the arguments themselves; check_paths() looks at the file system.
+/// Parses argv[1..] (with CLI11). Throws std::invalid_argument whose message names the bad argument and what is
+/// wrong with it (the allowed range, the limit and the option that raises it). Checks only the arguments
+/// themselves; check_paths() looks at the file system. --eye/--target/--up/--fov fill settings.camera_pose.
 RenderOptions parse_render_options(const std::vector<std::string>& args);
 
 /// Before anything is rendered: every input file exists and every output's folder does, so that a long render
@@ -44,6 +48,11 @@ void check_paths(const RenderOptions& options);
 /// The spp values of a sweep: 1, 2, 4, ... below spp_max, then spp_max.
 std::vector<int> sweep_spp_series(int spp_max);
 
+/// The pose as dacrt-render options: "--eye X,Y,Z --target X,Y,Z --up X,Y,Z --fov DEG", every number with the
+/// digits that read back as the same float, so the same options give the same camera bit for bit.
+std::string camera_as_options(const CameraPose& pose);
+
+/// The --help text: every option with its range and its true default.
 std::string render_usage();
 
 }  // namespace dacrt::cli

@@ -58,5 +58,6 @@ add_executable(dacrt-server
   server_main.cpp
   server_options.cpp
 )
-target_link_libraries(dacrt-server PRIVATE dacrt::service_http dacrt::service_grpc)
+target_link_libraries(dacrt-server PRIVATE dacrt::service_http dacrt::service_grpc dacrt::command_line)
 target_compile_definitions(dacrt-server PRIVATE DACRT_VERSION="${PROJECT_VERSION}")
+install(TARGETS dacrt-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,31 +1,68 @@
 #include "server/server_options.h"
 
 #include <cctype>
-#include <charconv>
 #include <cstdint>
-#include <set>
 #include <stdexcept>
+
+#include "command_line/command_line_parser.h"
+#include "command_line/option_checks.h"
 
 namespace dacrt::server {
 namespace {
 
-template <typename Int>
-Int parse_integer(const std::string& option, const std::string& text, Int lo, Int hi) {
-  Int value{};
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "[" + std::to_string(lo).
-  std::string range = "[";
-  range += std::to_string(lo);
-  range += ", ";
-  range += std::to_string(hi);
-  range += "]";
-  if (text.empty()) throw std::invalid_argument(option + ": empty value, expected an integer in " + range);
-  if (ec == std::errc::result_out_of_range || (ec == std::errc() && ptr == end && (value < lo || value > hi))) {
-    throw std::invalid_argument(option + ": " + text + " is out of range " + range);
-  }
-  if (ec != std::errc() || ptr != end) throw std::invalid_argument(option + ": '" + text + "' is not an integer");
-  return value;
+using command_line::add_integer;
+
+const char* kUsage = R"(usage: dacrt-server --data-dir DIR [options]
+
+The dacrt render service: an HTTP API (JSON in the proto3 mapping of proto/dacrt/v1/render.proto, documented in
+proto/openapi.yaml) and the gRPC RenderService, over one job queue and one data folder. An option given twice
+takes its last value.)";
+
+const char* kFooter = R"(Once both listeners are bound it prints one line, "dacrt-server: listening http=HOST:PORT grpc=HOST:PORT".
+SIGTERM or SIGINT stops it gracefully; running jobs are run again at the next start.
+Exit status: 0 after a graceful stop, 2 for bad arguments, 1 for other errors.)";
+
+/// What the command line holds as text until it is checked (addresses, the upload size in MiB).
+struct RawArguments {
+  std::string http, grpc;
+  uint64_t max_upload_mb = 0;
+};
+
+/// Declares every option on `app`, bound to `o` and `raw`; the defaults --help shows are the values they hold.
+void add_options(CLI::App& app, ServerOptions& o, RawArguments& raw) {
+  ServiceLimits& limits = o.config.limits;
+  raw.http = o.http.to_string();
+  raw.grpc = o.grpc.to_string();
+  raw.max_upload_mb = limits.max_upload_bytes >> 20;
+  command_line::configure_app(app, kUsage, kFooter);
+  app.add_flag("-h,--help", o.help, "print this help and exit");
+  app.add_flag("--version", o.version, "print the version and exit");
+  app.add_option("--data-dir", o.config.data_dir,
+                 "where scenes, jobs and their outputs are kept (created when missing; required)")
+      ->option_text("DIR");
+  app.add_option("--listen", raw.http, "HTTP address; port 0: any free port; IPv6 hosts in brackets")
+      ->option_text("HOST:PORT")
+      ->capture_default_str();
+  app.add_option("--grpc-listen", raw.grpc, "gRPC address; port 0: any free port")
+      ->option_text("HOST:PORT")
+      ->capture_default_str();
+  app.add_option("--token", o.token,
+                 "require \"Authorization: Bearer T\" on every call but GET /healthz\n"
+                 "(default: the environment variable DACRT_SERVER_TOKEN; unset: no authentication)")
+      ->option_text("T");
+  add_integer(app, "--workers", o.config.workers, 1, 256, "N", "jobs rendered at once");
+  add_integer(app, "--threads-per-job", o.config.threads_per_job, 0, 4096, "N",
+              "threads of a job that asks for 0; 0 = hardware threads / workers");
+  add_integer<uint64_t>(app, "--max-upload-mb", raw.max_upload_mb, 1, 65536, "N",
+                        "largest scene upload in MiB, all files together");
+  add_integer(app, "--max-queued-jobs", limits.max_queued_jobs, 1, 1'000'000, "N",
+              "queued jobs before submissions get 429");
+  // The renderer's own ceiling: 16384^2 pixels x 65536 spp.
+  add_integer<uint64_t>(app, "--max-pixel-samples", limits.max_pixel_samples, 1, uint64_t(1) << 44, "N",
+                        "largest width * height * spp of a job");
+  add_integer(app, "--max-bounces", limits.max_bounces, 0, 64, "N", "largest bounces of a job");
+  add_integer(app, "--request-timeout", limits.request_timeout_seconds, 1, 3600, "S",
+              "seconds to read a request or write a response");
 }
 
 }  // namespace
@@ -60,74 +97,24 @@ ListenAddress parse_listen_address(const std::string& option, const std::string&
     const bool allowed = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == ':' || c == '_';
     if (!allowed) throw std::invalid_argument(option + ": '" + text + "' has a bad character in its host");
   }
-  address.port = parse_integer<int>(option + " (port)", port_text, 0, 65535);
+  address.port = command_line::parse_integer<int>(option + " (port)", port_text, 0, 65535);
   return address;
 }
 
 ServerOptions parse_server_options(const std::vector<std::string>& args, const char* environment_token) {
   ServerOptions options;
-  bool token_given = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string option = args[i];
-    std::string value;
-    bool has_inline_value = false;
-    if (const size_t eq = option.find('='); option.starts_with("--") && eq != std::string::npos) {
-      value = option.substr(eq + 1);
-      option = option.substr(0, eq);
-      has_inline_value = true;
-    }
-    if (option == "--help" || option == "-h") {
-      options.help = true;
-      continue;
-    }
-    if (option == "--version") {
-      options.version = true;
-      continue;
-    }
-    static const std::set<std::string> known{
-        "--listen",         "--grpc-listen",       "--data-dir",         "--token",
-        "--workers",        "--threads-per-job",   "--max-upload-mb",    "--max-queued-jobs",
-        "--max-pixel-samples", "--max-bounces",    "--request-timeout"};
-    if (!known.contains(option)) {
-      throw std::invalid_argument(option.starts_with("-") ? option + ": unknown option"
-                                                          : "'" + option + "': unexpected argument");
-    }
-    // A later value wins, so that wrappers (scripts/run_server.sh, the Docker entrypoint) can set defaults that
-    // the user's own arguments override.
-    if (!has_inline_value) {
-      if (i + 1 >= args.size()) throw std::invalid_argument(option + ": missing value");
-      value = args[++i];
-    }
-
-    ServiceLimits& limits = options.config.limits;
-    if (option == "--listen") {
-      options.http = parse_listen_address(option, value);
-    } else if (option == "--grpc-listen") {
-      options.grpc = parse_listen_address(option, value);
-    } else if (option == "--data-dir") {
-      if (value.empty()) throw std::invalid_argument("--data-dir: empty path");
-      options.config.data_dir = value;
-    } else if (option == "--token") {
-      if (value.empty()) throw std::invalid_argument("--token: empty token");
-      options.token = value;
-      token_given = true;
-    } else if (option == "--workers") {
-      options.config.workers = parse_integer<int>(option, value, 1, 256);
-    } else if (option == "--threads-per-job") {
-      options.config.threads_per_job = parse_integer<int>(option, value, 0, 4096);
-    } else if (option == "--max-upload-mb") {
-      limits.max_upload_bytes = parse_integer<uint64_t>(option, value, 1, 65536) << 20;
-    } else if (option == "--max-queued-jobs") {
-      limits.max_queued_jobs = parse_integer<int>(option, value, 1, 1'000'000);
-    } else if (option == "--max-pixel-samples") {
-      // The renderer's own ceiling: 16384^2 pixels x 65536 spp.
-      limits.max_pixel_samples = parse_integer<uint64_t>(option, value, 1, uint64_t(1) << 44);
-    } else if (option == "--max-bounces") {
-      limits.max_bounces = parse_integer<int>(option, value, 0, 64);
-    } else if (option == "--request-timeout") {
-      limits.request_timeout_seconds = parse_integer<int>(option, value, 1, 3600);
-    }
-  }
+  RawArguments raw;
+  CLI::App app("", "dacrt-server");
+  add_options(app, options, raw);
+  // A later value wins (configure_app), so that wrappers (scripts/run_server.sh, the Docker entrypoint) can set
+  // defaults that the user's own arguments override.
+  command_line::parse_arguments(app, args, " (dacrt-server takes no positional arguments)");
+  const bool token_given = app.count("--token") > 0;
+  if (app.count("--data-dir") && options.config.data_dir.empty()) throw std::invalid_argument("--data-dir: empty path");
+  if (token_given && options.token.empty()) throw std::invalid_argument("--token: empty token");
+  options.http = parse_listen_address("--listen", raw.http);
+  options.grpc = parse_listen_address("--grpc-listen", raw.grpc);
+  options.config.limits.max_upload_bytes = raw.max_upload_mb << 20;
   if (options.help || options.version) return options;
   if (options.config.data_dir.empty()) throw std::invalid_argument("--data-dir: required (where scenes and jobs live)");
   if (!token_given && environment_token != nullptr && *environment_token != '\0') {
@@ -144,28 +131,11 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
 }
 
 std::string server_usage() {
-  return R"(usage: dacrt-server --data-dir DIR [options]
-
-The dacrt render service: an HTTP API (JSON in the proto3 mapping of proto/dacrt/v1/render.proto, documented in
-proto/openapi.yaml) and the gRPC RenderService, over one job queue and one data folder.
-
-  --data-dir DIR            where scenes, jobs and their outputs are kept (created when missing; required)
-  --listen HOST:PORT        HTTP address (default 127.0.0.1:8080; port 0: any free port)
-  --grpc-listen HOST:PORT   gRPC address (default 127.0.0.1:50051; port 0: any free port)
-  --token T                 require "Authorization: Bearer T" on every call but GET /healthz
-                            (default: the environment variable DACRT_SERVER_TOKEN; unset: no authentication)
-  --workers N               jobs rendered at once (default 1)
-  --threads-per-job N       threads of a job that asks for 0 (default 0: hardware threads / workers)
-  --max-upload-mb N         largest scene upload, all files together (default 256)
-  --max-queued-jobs N       queued jobs before submissions get 429 (default 256)
-  --max-pixel-samples N     largest width * height * spp of a job (default 268435456)
-  --max-bounces N           largest bounces of a job (default 32)
-  --request-timeout S       seconds to read a request or write a response (default 30)
-  --help, --version
-
-Once both listeners are bound it prints one line, "dacrt-server: listening http=HOST:PORT grpc=HOST:PORT".
-SIGTERM or SIGINT stops it gracefully; running jobs are run again at the next start.
-)";
+  ServerOptions defaults;
+  RawArguments raw;
+  CLI::App app("", "dacrt-server");
+  add_options(app, defaults, raw);
+  return app.help();
 }
 
 }  // namespace dacrt::server

@@ -20,7 +20,7 @@ target_compile_definitions(dacrt_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
 # tests/cli runs the built program as a user would, and links its library for the in-process checks.
-target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli)
+target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli dacrt::command_line)
 add_dependencies(dacrt_tests dacrt-render)
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"
@@ -29,6 +29,17 @@ target_compile_definitions(dacrt_tests PRIVATE
 
 # The service's tests are a binary of their own (tests/server/), so the engine suite builds without gRPC code.
 add_subdirectory(server)
+
+# install() rules: the programs installed into a temporary prefix, and the installed dacrt-render run from there
+# (it needs every program built: run it after a full build).
+set(DACRT_INSTALLED_PROGRAMS dacrt-render dacrt-server)
+if(TARGET dacrt-bench)
+  list(APPEND DACRT_INSTALLED_PROGRAMS dacrt-bench)
+endif()
+add_test(NAME install.installed_programs_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_programs_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+          ${PROJECT_VERSION} ${DACRT_INSTALLED_PROGRAMS})
+set_tests_properties(install.installed_programs_run PROPERTIES LABELS "install")
 
 # scripts/seed_table.py (the README's measured tables): its table logic, with the standard library's Python.
 find_package(Python3 COMPONENTS Interpreter)

@@ -68,6 +68,8 @@ void validate_settings(const RenderSettings& s) {
   }
 }
 
+}  // namespace
+
 CameraPose choose_camera(const RenderScene& scene, const RenderSettings& settings) {
   if (settings.camera_pose) {
     if (settings.camera >= 0) throw std::invalid_argument("camera: give an index or a pose, not both");
@@ -83,6 +85,8 @@ CameraPose choose_camera(const RenderScene& scene, const RenderSettings& setting
   if (!scene.cameras.empty()) return scene.cameras.front();
   return frame_bounds(scene.mesh.bounds());
 }
+
+namespace {
 
 std::optional<ImageRGBA> load_environment_map(const std::string& path) {
   if (path.empty()) return std::nullopt;

@@ -27,4 +27,9 @@ struct RenderResult {
 /// within a fraction of a second: cancellation.h).
 RenderResult render(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress = {});
 
+/// The camera render() looks through: settings.camera_pose, else the scene's camera settings.camera, else its
+/// first camera, else frame_bounds() of its mesh. Public so that a caller can say where an automatic camera went.
+/// Throws std::invalid_argument for a camera index the scene lacks, or for both an index and a pose.
+CameraPose choose_camera(const RenderScene& scene, const RenderSettings& settings);
+
 }  // namespace dacrt

@@ -8,6 +8,31 @@
 
 namespace dacrt {
 
+std::optional<CameraPoseProblem> find_camera_pose_problem(const CameraPose& pose, const CameraPoseNames& names) {
+  const auto problem = [](const std::string& field, const std::string& message) {
+    return std::optional<CameraPoseProblem>(CameraPoseProblem{field, message});
+  };
+  if (!is_finite(pose.eye)) return problem(names.eye, "is not finite");
+  if (!is_finite(pose.target)) return problem(names.target, "is not finite");
+  if (!is_finite(pose.up)) return problem(names.up, "is not finite");
+  if (!(pose.vertical_fov_degrees > 0.f && pose.vertical_fov_degrees < 180.f)) {
+    std::ostringstream text;
+    text << pose.vertical_fov_degrees << " is outside (0, 180) degrees";
+    return problem(names.fov, text.str());
+  }
+  const Vec3f forward = pose.target - pose.eye;
+  const float distance = length(forward);
+  if (!(distance > 0.f) || !std::isfinite(distance)) {
+    return problem(names.target, "must differ from " + names.eye + " (the camera looks from eye to target)");
+  }
+  const float up_length = length(pose.up);
+  if (!(up_length > 0.f) || !std::isfinite(up_length)) return problem(names.up, "must not be zero");
+  if (!(length(cross(normalize(forward), pose.up)) > 1e-6f * up_length)) {
+    return problem(names.up, "must not be parallel to the viewing direction");
+  }
+  return std::nullopt;
+}
+
 CameraPose frame_bounds(const BBox3f& box, float vertical_fov_degrees) {
   if (!(vertical_fov_degrees > 0.f && vertical_fov_degrees < 180.f)) {
     std::ostringstream msg;

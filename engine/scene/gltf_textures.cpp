@@ -164,8 +164,15 @@ std::vector<ImageRGBA> TextureTable::decode(std::vector<Material>& materials) {
     if (!problem.empty()) {
       std::vector<std::string> users;
       for (size_t r : requests) users.insert(users.end(), requests_[r].users.begin(), requests_[r].users.end());
+      // Each user says what it does without the texture: a normal map leaves the mesh's own normals, every
+      // other texture its material's factor.
+      std::vector<std::string> fallbacks;
+      for (const std::string& user : users) {
+        const char* instead = user.ends_with("normalTexture") ? "the mesh's own normals" : "its factor";
+        fallbacks.push_back(user + " uses " + instead);
+      }
       warn(describe("image", image_index, model_.images[image_index].name),
-           problem + "; " + join(users) + " fall back to the factor");
+           problem + "; instead, " + join(fallbacks));
       continue;
     }
     for (size_t i = 0; i < requests.size(); ++i) {

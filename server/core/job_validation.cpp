@@ -81,16 +81,11 @@ void check_pose(v1::CameraPose& pose) {
   if (!std::isfinite(fov) || !(fov_float > 0.f && fov_float < 180.f)) {
     refuse("camera.pose.fovYDegrees", number_text(fov) + " is outside (0, 180) degrees");
   }
-  // In float, as PinholeCamera computes the frame, so what passes here also passes there.
-  const Vec3f forward = target - eye;
-  const float distance = length(forward);
-  if (!(distance > 0.f) || !std::isfinite(distance)) {
-    refuse("camera.pose.target", "must differ from camera.pose.eye (the camera looks from eye to target)");
+  // In float, as PinholeCamera computes the frame (the same check), so what passes here also passes there.
+  const CameraPoseNames names{"camera.pose.eye", "camera.pose.target", "camera.pose.up", "camera.pose.fovYDegrees"};
+  if (const auto problem = find_camera_pose_problem(CameraPose{eye, target, up, fov_float}, names)) {
+    refuse(problem->field, problem->message);
   }
-  const float up_length = length(up);
-  if (!(up_length > 0.f) || !std::isfinite(up_length)) refuse("camera.pose.up", "must not be zero");
-  const Vec3f side = cross(normalize(forward), up);
-  if (!(length(side) > 1e-6f * up_length)) refuse("camera.pose.up", "must not be parallel to the viewing direction");
 }
 
 void check_radiance(const v1::Vec3& radiance) {

@@ -5,16 +5,19 @@
 #include <cstdint>
 #include <string>
 
+#include "render/job_limits.h"
+
 namespace dacrt::server {
 
 /// Bounds on what one request may ask for. A request over any of them is refused (400, 413 or 429), never cut.
 struct ServiceLimits {
   uint64_t max_upload_bytes = uint64_t(256) << 20;  ///< one scene upload, all its files together (413)
   uint64_t max_body_bytes = uint64_t(1) << 20;      ///< any JSON request body (413)
-  int max_image_side = 8192;                        ///< width and height, each
-  uint64_t max_pixel_samples = uint64_t(1) << 28;   ///< width * height * spp (4096^2 x 16)
-  int max_spp = 65536;
-  int max_bounces = 32;
+  // The job ceilings start as dacrt-render's (render/job_limits.h), so both programs refuse the same jobs.
+  int max_image_side = kDefaultJobLimits.max_image_side;            ///< width and height, each
+  uint64_t max_pixel_samples = kDefaultJobLimits.max_pixel_samples;  ///< width * height * spp (4096^2 x 16)
+  int max_spp = kDefaultJobLimits.max_spp;
+  int max_bounces = kDefaultJobLimits.max_bounces;
   int max_queued_jobs = 256;     ///< queued (not yet running) jobs; beyond, submissions get 429 + Retry-After
   int max_scenes = 1000;         ///< stored uploaded scenes (409 beyond: delete some)
   int request_timeout_seconds = 30;  ///< reading a request / writing a response (HTTP); gRPC deadlines are the client's

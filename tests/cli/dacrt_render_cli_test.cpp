@@ -18,6 +18,10 @@
 #include "cli/cli_test_support.h"
 #include "cli/exr_header.h"
 #include "image/image_io.h"
+#include "render/job_limits.h"
+#include "render/renderer.h"
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_render_scene_loader.h"
 
 namespace dacrt::cli_testing {
 namespace {
@@ -286,6 +290,99 @@ TEST(DacrtRenderCli, GlbSceneHashIsTheFileSha256) {
   pclose(pipe);
   if (n != 64) GTEST_SKIP() << "sha256sum is not available";
   EXPECT_EQ(hash, std::string("sha256:") + digest);
+}
+
+/// The words after "camera (...): " on the line dacrt-render prints about its camera; empty when there is none.
+std::vector<std::string> printed_camera_options(const std::string& out, std::string* source = nullptr) {
+  std::istringstream lines(out);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (!line.starts_with("camera (")) continue;
+    const size_t colon = line.find("): ");
+    if (colon == std::string::npos) return {};
+    if (source) *source = line.substr(8, colon - 8);
+    std::istringstream words(line.substr(colon + 3));
+    std::vector<std::string> options;
+    std::string word;
+    while (words >> word) options.push_back(word);
+    return options;
+  }
+  return {};
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(DacrtRenderCli, PrintsTheAutomaticCameraAsOptionsThatGiveTheSameImage) {
+  TempDir dir;
+  scene_testing::GltfWriter w;  // no camera: the renderer frames the bounds
+  const int mesh = w.add_mesh(w.add_positions({{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}));
+  w.set_scene({w.add_node({{"mesh", mesh}})});
+  const std::string glb = w.write_glb(dir, "tri.glb");
+  const std::vector<std::string> job{glb, "--width", "24", "--height", "16", "--spp", "2", "--environment", "1",
+                                     "--threads", "2"};
+  const CliRun automatic = run_cli(dir, concat(job, {"--out", "auto.exr"}));
+  ASSERT_EQ(automatic.exit_status, 0) << automatic.err;
+  std::string source;
+  const std::vector<std::string> camera = printed_camera_options(automatic.out, &source);
+  ASSERT_EQ(camera.size(), 8u) << automatic.out;  // --eye E --target T --up U --fov F
+  EXPECT_NE(source.find("framed"), std::string::npos) << source;
+  // It is the pose the renderer chose: frame_bounds of the mesh, read back exactly.
+  const CameraPose framed = frame_bounds(load_render_scene(glb).mesh.bounds());
+  char eye[128];
+  std::snprintf(eye, sizeof eye, "%.9g,%.9g,%.9g", double(framed.eye.x), double(framed.eye.y), double(framed.eye.z));
+  EXPECT_EQ(camera[0], "--eye");
+  EXPECT_EQ(camera[1], eye);
+
+  const CliRun again = run_cli(dir, concat(concat(job, camera), {"--out", "posed.exr"}));
+  ASSERT_EQ(again.exit_status, 0) << again.err;
+  std::string again_source;
+  printed_camera_options(again.out, &again_source);
+  EXPECT_EQ(again_source, "as given");
+  EXPECT_EQ(read_image(dir.file("posed.exr")).pixels, read_image(dir.file("auto.exr")).pixels);
+
+  // And the options are used: the camera a little to the side gives another image.
+  std::vector<std::string> moved = camera;
+  moved[1] = "0.5," + moved[1].substr(moved[1].find(',') + 1);
+  ASSERT_EQ(run_cli(dir, concat(concat(job, moved), {"--out", "moved.exr"})).exit_status, 0);
+  EXPECT_NE(read_image(dir.file("moved.exr")).pixels, read_image(dir.file("auto.exr")).pixels);
+}
+
+TEST(DacrtRenderCli, CameraOptionsGiveTheImageOfTheSamePoseThroughTheLibrary) {
+  TempDir dir;
+  const CliRun run = run_cli(dir, small_job({"--eye", "0.3,0.9,2.5", "--target", "0,0.4,0", "--up", "0.1,1,0",
+                                             "--fov", "50", "--out", "cli.exr"}));
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  RenderSettings s;  // small_job()'s settings
+  s.width = s.height = 32;
+  s.spp = 4;
+  s.bounces = 3;
+  s.seed = 7;
+  s.threads = 2;
+  s.camera_pose = CameraPose{{0.3f, 0.9f, 2.5f}, {0.f, 0.4f, 0.f}, {0.1f, 1.f, 0.f}, 50.f};
+  const RenderResult library = render(load_render_scene_any(""), s);
+  EXPECT_EQ(read_image(dir.file("cli.exr")).pixels, library.color.pixels);
+}
+
+TEST(DacrtRenderCli, RefusesJobsAboveTheServersLimitsUnlessAllowed) {
+  TempDir dir;
+  const std::string side = std::to_string(kDefaultJobLimits.max_image_side * 2);
+  const CliRun huge = run_cli(dir, {"--width", side, "--height", side, "--spp", "65536", "--out", "x.exr"});
+  EXPECT_EQ(huge.exit_status, 2) << huge.err;
+  EXPECT_NE(huge.err.find("--width"), std::string::npos) << huge.err;
+  EXPECT_NE(huge.err.find("--allow-large"), std::string::npos) << huge.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.exr")));
+  const std::string deep = std::to_string(kDefaultJobLimits.max_bounces + 4);
+  const CliRun refused = run_cli(dir, {"--width", "8", "--height", "8", "--spp", "1", "--bounces", deep, "--out",
+                                       "x.exr"});
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.err.find("--bounces"), std::string::npos) << refused.err;
+  const CliRun allowed = run_cli(dir, {"--width", "8", "--height", "8", "--spp", "1", "--bounces", deep,
+                                       "--allow-large", "--out", "x.exr"});
+  EXPECT_EQ(allowed.exit_status, 0) << allowed.err;
+  EXPECT_EQ(read_exr_header(dir.file("x.exr")).int_value("dacrt/bounces"), kDefaultJobLimits.max_bounces + 4);
 }
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {

@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cli/render_options.h"
+#include "render/job_limits.h"
 
 namespace dacrt::cli {
 namespace {
@@ -139,6 +141,161 @@ TEST(RenderOptions, SweepSppSeriesDoublesUpToTheMaximum) {
   EXPECT_EQ(sweep_spp_series(1), (std::vector<int>{1}));
   EXPECT_EQ(sweep_spp_series(8), (std::vector<int>{1, 2, 4, 8}));
   EXPECT_EQ(sweep_spp_series(12), (std::vector<int>{1, 2, 4, 8, 12}));
+}
+
+/// What --help says about `option`: from its name (followed by a space, as the option column prints it) to the
+/// next option or the end of its group.
+std::string help_line(const std::string& option) {
+  const std::string help = render_usage();
+  const size_t at = help.find("\n  " + option + " ");
+  if (at == std::string::npos) return "";
+  const size_t end = std::min(help.find("\n  -", at + 1), help.find("\n\n", at + 1));
+  return help.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1);
+}
+
+TEST(RenderOptions, HelpListsTheTrueDefaults) {
+  const RenderSettings d;
+  const std::vector<std::pair<std::string, std::string>> defaults{
+      {"--width", std::to_string(d.width)},     {"--height", std::to_string(d.height)},
+      {"--spp", std::to_string(d.spp)},         {"--bounces", std::to_string(d.bounces)},
+      {"--method", d.method},                   {"--seed", std::to_string(d.seed)},
+      {"--threads", "0"},                       {"--camera", std::to_string(d.camera)},
+      {"--bins", std::to_string(d.dacrt.bin_count)}, {"--leaf-rays", std::to_string(d.dacrt.leaf_max_rays)},
+      {"--fov", "45"},                          {"--repeat", "1"}};
+  for (const auto& [option, value] : defaults) {
+    const std::string line = help_line(option);
+    EXPECT_NE(line.find("(default: " + value + ")"), std::string::npos) << option << ": '" << line << "'";
+  }
+  // And the ranges the parser enforces.
+  EXPECT_NE(help_line("--width").find("[1, 16384]"), std::string::npos) << help_line("--width");
+  EXPECT_NE(help_line("--bounces").find("[0, 64]"), std::string::npos) << help_line("--bounces");
+}
+
+TEST(RenderOptions, ARepeatedOptionIsNamed) {
+  EXPECT_NE(parse_error({"--out", "a.exr", "--spp", "4", "--spp", "8"}).find("--spp is given twice"),
+            std::string::npos);
+  EXPECT_NE(parse_error({"--out", "a.exr", "--width", "x"}).find("[1, 16384]"), std::string::npos)
+      << "a value that is not a number is told the range too";
+}
+
+TEST(RenderOptions, FreeCameraFillsThePose) {
+  const RenderOptions o = parse_render_options(
+      {"--eye", "1,2.5,-3", "--target", "0,0.5,0", "--fov", "30", "--out", "a.exr"});
+  ASSERT_TRUE(o.settings.camera_pose.has_value());
+  const CameraPose& p = *o.settings.camera_pose;
+  EXPECT_EQ(p.eye.x, 1.f);
+  EXPECT_EQ(p.eye.y, 2.5f);
+  EXPECT_EQ(p.eye.z, -3.f);
+  EXPECT_EQ(p.target.y, 0.5f);
+  EXPECT_EQ(p.up.y, 1.f) << "--up defaults to +y";
+  EXPECT_EQ(p.up.x, 0.f);
+  EXPECT_EQ(p.vertical_fov_degrees, 30.f);
+  EXPECT_EQ(o.settings.camera, -1);
+  const RenderOptions up = parse_render_options(
+      {"--eye", "0,0,5", "--target", "0,0,0", "--up", "1,0,0", "--out", "a.exr"});
+  EXPECT_EQ(up.settings.camera_pose->up.x, 1.f);
+  EXPECT_EQ(up.settings.camera_pose->vertical_fov_degrees, CameraPose{}.vertical_fov_degrees);
+  EXPECT_FALSE(parse_render_options({"--out", "a.exr"}).settings.camera_pose.has_value());
+}
+
+TEST(RenderOptions, PrintedCameraOptionsReadBackAsTheSamePose) {
+  CameraPose pose;
+  pose.eye = {0.1f, -2.3456789f, 1e-7f};
+  pose.target = {3.f, 1.f / 3.f, -7.25f};
+  pose.up = {0.f, 0.f, 1.f};
+  pose.vertical_fov_degrees = 37.123456f;
+  std::vector<std::string> args;
+  std::string word;
+  for (const char c : camera_as_options(pose) + " ") {
+    if (c != ' ') {
+      word += c;
+    } else if (!word.empty()) {
+      args.push_back(word);
+      word.clear();
+    }
+  }
+  args.insert(args.end(), {"--out", "a.exr"});
+  const CameraPose back = *parse_render_options(args).settings.camera_pose;
+  EXPECT_EQ(back.eye.x, pose.eye.x);
+  EXPECT_EQ(back.eye.y, pose.eye.y);
+  EXPECT_EQ(back.eye.z, pose.eye.z);
+  EXPECT_EQ(back.target.y, pose.target.y);
+  EXPECT_EQ(back.target.z, pose.target.z);
+  EXPECT_EQ(back.up.z, pose.up.z);
+  EXPECT_EQ(back.vertical_fov_degrees, pose.vertical_fov_degrees);
+}
+
+TEST(RenderOptions, BadCamerasAreNamed) {
+  const std::vector<std::string> look{"--eye", "0,0,5", "--target", "0,0,0", "--out", "a.exr"};
+  const auto with = [&look](std::vector<std::string> more) {
+    std::vector<std::string> args = look;
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--eye", "1,2", "--target", "0,0,0", "--out", "a.exr"}, "--eye: expected X,Y,Z"},
+      {{"--eye", "1,inf,3", "--target", "0,0,0", "--out", "a.exr"}, "--eye"},
+      {{"--eye", "1,2,3", "--target", "0,x,0", "--out", "a.exr"}, "--target"},
+      {{"--eye", "1,2,3", "--target", "1,2,3", "--out", "a.exr"}, "--target: must differ from --eye"},
+      {{"--eye", "0,0,0", "--target", "0,1,0", "--out", "a.exr"}, "--up: must not be parallel"},
+      {with({"--up", "0,0,0"}), "--up: must not be zero"},
+      {with({"--fov", "180"}), "--fov"},
+      {with({"--fov", "0"}), "--fov"},
+      {with({"--fov", "nan"}), "--fov"},
+      {with({"--fov", "179.99999999"}), "--fov"},  // 180 as the camera's float
+      {with({"--camera", "0"}), "--camera"},
+      {{"--eye", "1,2,3", "--out", "a.exr"}, "--eye needs --target"},
+      {{"--target", "1,2,3", "--out", "a.exr"}, "--target needs --eye"},
+      {{"--up", "1,0,0", "--out", "a.exr"}, "--up needs --eye and --target"},
+      {{"--fov", "30", "--out", "a.exr"}, "--fov needs --eye and --target"},
+  };
+  for (const auto& [args, named] : cases) {
+    const std::string message = parse_error(args);
+    EXPECT_NE(message.find(named), std::string::npos) << "message '" << message << "' does not say " << named;
+  }
+}
+
+TEST(RenderOptions, JobsAboveTheServersLimitsNeedAnOptionThatRaisesThem) {
+  const JobLimits limits = kDefaultJobLimits;
+  const std::string side = std::to_string(limits.max_image_side + 1);
+  const std::string wide = parse_error({"--width", side, "--out", "a.exr"});
+  EXPECT_NE(wide.find("--width"), std::string::npos) << wide;
+  EXPECT_NE(wide.find(std::to_string(limits.max_image_side)), std::string::npos) << wide;
+  EXPECT_NE(wide.find("--allow-large"), std::string::npos) << wide;
+  EXPECT_NE(parse_error({"--height", side, "--out", "a.exr"}).find("--height"), std::string::npos);
+  const std::string deep = parse_error({"--bounces", std::to_string(limits.max_bounces + 1), "--out", "a.exr"});
+  EXPECT_NE(deep.find("--bounces"), std::string::npos) << deep;
+
+  // 4096^2 x 16 is exactly 2^28, the limit; one spp more is over it.
+  EXPECT_NO_THROW(parse_render_options({"--width", "4096", "--height", "4096", "--spp", "16", "--out", "a.exr"}));
+  const std::vector<std::string> big{"--width", "4096", "--height", "4096", "--spp", "17", "--out", "a.exr"};
+  const std::string many = parse_error(big);
+  EXPECT_NE(many.find("--spp"), std::string::npos) << many;
+  EXPECT_NE(many.find(std::to_string(limits.max_pixel_samples)), std::string::npos) << many;
+  EXPECT_NE(many.find("--max-samples"), std::string::npos) << many;
+  // The job: 16384^2 x 65536 = 1.8e13 samples.
+  EXPECT_NE(parse_error({"--width", "16384", "--height", "16384", "--spp", "65536", "--out", "a.exr"})
+                .find("--allow-large"),
+            std::string::npos);
+
+  const auto plus = [](std::vector<std::string> args, std::vector<std::string> more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  EXPECT_EQ(parse_render_options(plus(big, {"--max-samples", "300000000"})).max_samples, 300000000u);
+  EXPECT_NE(parse_error(plus(big, {"--max-samples", "1000"})).find("--max-samples"), std::string::npos);
+  EXPECT_NE(parse_error({"--max-samples", "1000", "--out", "a.exr"}).find("(--max-samples)"), std::string::npos)
+      << "a lower --max-samples is a limit too";
+  const RenderOptions large = parse_render_options(
+      {"--width", "16384", "--height", "16384", "--spp", "65536", "--bounces", "64", "--allow-large", "--out", "a.exr"});
+  EXPECT_TRUE(large.allow_large);
+  EXPECT_EQ(large.settings.bounces, 64);
+  EXPECT_NE(parse_error(plus(big, {"--allow-large", "--max-samples", "5"})).find("--max-samples"), std::string::npos);
+
+  // A sweep is checked at its reference: 16 x --spp-max samples per pixel.
+  const std::vector<std::string> sweep{"--sweep", "--sweep-out", "t.csv", "--width", "4096", "--height", "4096"};
+  EXPECT_NO_THROW(parse_render_options(plus(sweep, {"--spp", "1"})));
+  EXPECT_NE(parse_error(plus(sweep, {"--spp", "2"})).find("--reference-spp"), std::string::npos);
 }
 
 TEST(RenderOptions, HelpNeedsNothingElse) {

@@ -204,6 +204,22 @@ TEST(RenderSceneLoader, MissingOrBrokenTexturesAreWarningsAndFallBackToTheFactor
   EXPECT_EQ(s.warnings.size(), 3u) << all_warnings(s);
 }
 
+TEST(RenderSceneLoader, AMissingTextureWarningSaysWhatEachUserDoesInstead) {
+  // One missing image used as a normal map and as a base colour: each use says, in a sentence of its own, what
+  // it falls back to.
+  TempDir dir;
+  GltfWriter w = triangle_with_material(json::object());
+  const int missing = add_uri_image(w, "missing_normal.png");
+  w.doc["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", missing}}}}},
+                           {"normalTexture", {{"index", missing}}}};
+  RenderScene s;
+  ASSERT_NO_THROW(s = load_render_scene(w.write_embedded(dir, "missing.gltf")));
+  EXPECT_EQ(s.materials.at(0).normal_texture.texture, -1);
+  EXPECT_TRUE(any_warning_contains(s, "normalTexture uses the mesh's own normals")) << all_warnings(s);
+  EXPECT_TRUE(any_warning_contains(s, "baseColorTexture uses its factor")) << all_warnings(s);
+  EXPECT_FALSE(any_warning_contains(s, "fall back")) << all_warnings(s);
+}
+
 TEST(RenderSceneLoader, ATextureDeclaringAHugeSizeIsAWarningNotAnAllocation) {
   // A damaged PNG whose header claims 100000 x 100000 pixels (160 GB as RGBA floats): the image reader refuses
   // the declared size before allocating anything, and the loader makes that a warning naming the image.

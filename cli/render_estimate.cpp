@@ -1,0 +1,42 @@
+#include "cli/render_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace dacrt::cli {
+
+uint64_t job_samples(const RenderSettings& s) { return uint64_t(s.width) * uint64_t(s.height) * uint64_t(s.spp); }
+
+std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job) {
+  if (job_samples(job) <= kSamplesWithoutEstimate) return std::nullopt;
+  const double pixels = double(job.width) * double(job.height);
+  const double scale = std::min(1.0, std::sqrt(double(kProbeSamples) / pixels));
+  RenderSettings probe = job;
+  probe.width = std::max(1, int(std::lround(job.width * scale)));
+  probe.height = std::max(1, int(std::lround(job.height * scale)));
+  probe.spp = 1;
+  probe.aovs = false;
+  return probe;
+}
+
+double estimated_seconds(const RenderStatistics& probe, uint64_t probe_samples, uint64_t job_samples) {
+  const double per_sample_ms = std::max(0.0, probe.total_ms - probe.build_ms) / double(std::max<uint64_t>(1, probe_samples));
+  return (probe.build_ms + per_sample_ms * double(job_samples)) / 1000.0;
+}
+
+std::string duration_text(double seconds) {
+  char text[32];
+  if (seconds < 90) {
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  } else if (seconds < 90 * 60) {
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+  } else if (seconds < 48 * 3600) {
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f days", seconds / 86400);
+  }
+  return text;
+}
+
+}  // namespace dacrt::cli

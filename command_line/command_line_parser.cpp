@@ -1,0 +1,45 @@
+#include "command_line/command_line_parser.h"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "command_line/help_formatter.h"
+
+namespace dacrt::command_line {
+
+void configure_app(CLI::App& app, const std::string& usage, const std::string& footer) {
+  app.formatter(std::make_shared<HelpFormatter>(usage));
+  app.footer(footer);
+  app.set_help_flag();  // main() prints the help; CLI11's flag would throw CallForHelp from the library
+  app.allow_extras();   // so that parse_arguments() can word the error for a word no option takes
+  app.option_defaults()->disable_flag_override()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+void parse_arguments(CLI::App& app, const std::vector<std::string>& args, const std::string& stray_hint) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes its arguments last first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& error) {
+    throw std::invalid_argument(error.what());
+  }
+  const std::vector<std::string> extras = app.remaining();
+  if (extras.empty()) return;
+  const std::string& first = extras.front();
+  if (first.size() > 1 && first[0] == '-') {
+    const std::string name = first.substr(0, first.find('='));
+    throw std::invalid_argument("unknown option '" + name + "' (see --help)");
+  }
+  throw std::invalid_argument("unexpected argument '" + first + "'" + stray_hint);
+}
+
+void refuse_repeats(const CLI::App& app, const std::vector<std::string>& repeatable) {
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->count() <= 1 || option->get_positional()) continue;
+    const std::string name = option->get_name();
+    if (std::find(repeatable.begin(), repeatable.end(), name) != repeatable.end()) continue;
+    throw std::invalid_argument(name + " is given twice");
+  }
+}
+
+}  // namespace dacrt::command_line
