@@ -104,18 +104,25 @@ const char* kUsage =
     "Path-traces SCENE with divide-and-conquer ray tracing and writes an EXR, a PNG preview and JSON statistics.\n"
     "SCENE: a .gltf or .glb file, or a built-in scene: cornell (the default), hall, atrium, terrain.";
 
-const char* kFooter =
-    "Jobs above dacrt-server's default limits (8192 pixels a side, 2^28 = 268435456 samples in all, 32 bounces)\n"
-    "are refused unless --max-samples or --allow-large raises them; a render expected to take more than about\n"
-    "10 s first prints an estimate from a short probe render.\n"
-    "Exit status: 0 on success, 2 for bad arguments, 1 for errors in the scene, images or rendering,\n"
-    "130 when interrupted (Ctrl-C cancels the render at once, wherever it is).";
+/// After the options: the limits (from render/job_limits.h, so the help cannot disagree with the check) and the
+/// exit statuses.
+std::string footer() {
+  const JobLimits limits = kDefaultJobLimits;
+  return "Jobs above dacrt-server's default limits (" + std::to_string(limits.max_image_side) +
+         " pixels a side, " + std::to_string(limits.max_pixel_samples) + " samples in width x height x spp, " +
+         std::to_string(limits.max_bounces) +
+         " bounces)\n"
+         "are refused unless --max-samples or --allow-large raises them; a render expected to take more than about\n"
+         "10 s first prints an estimate from a short probe render.\n"
+         "Exit status: 0 on success, 2 for bad arguments, 1 for errors in the scene, images or rendering,\n"
+         "130 when interrupted (Ctrl-C cancels the render at once, wherever it is).";
+}
 
 /// Declares every option of dacrt-render on `app`, bound to `o` and `raw`; the defaults --help shows are the
 /// values they hold now.
 void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   RenderSettings& s = o.settings;
-  command_line::configure_app(app, kUsage, kFooter);
+  command_line::configure_app(app, kUsage, footer());
   app.add_option("SCENE", raw.scenes, "a .gltf or .glb file, or a built-in scene name (default: cornell)")
       ->option_text(" ");
   app.add_flag("-h,--help", o.help, "print this help and exit");
@@ -165,10 +172,10 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   add_integer(app, "--leaf-triangles", s.dacrt.leaf_max_triangles, 2, 1 << 20, "N", "DACRT: triangles of a leaf")
       ->group(job);
   app.add_flag("--allow-large", o.allow_large,
-               "lift the default limits on the job (see below); only the renderer's own maxima remain")
+               "lift the default limits on the job (below); only the renderer's own maxima remain")
       ->group(job);
   add_integer<uint64_t>(app, "--max-samples", o.max_samples, 1, kMaxPixelSamples, "N",
-                        "allow width x height x spp up to N instead of 2^28")
+                        "allow width x height x spp up to N instead of the default limit (below)")
       ->default_str("")
       ->group(job);
 
@@ -324,7 +331,7 @@ void check_job_limits(const RenderOptions& o) {
     throw std::invalid_argument(
         std::string("--width x --height x ") + spp_option + ": " + samples_text(s.width, s.height, spp) +
         " samples are above " + std::to_string(max_samples) +
-        (o.max_samples > 0 ? " (--max-samples)" : " (2^28, the default limit; dacrt-server's too)") +
+        (o.max_samples > 0 ? " (--max-samples)" : " (the default limit; dacrt-server's too)") +
         "; give --max-samples N or --allow-large to render it anyway");
   }
 }

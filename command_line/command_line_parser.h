@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "command_line/option_checks.h"
+
 namespace dacrt::command_line {
 
 /// Sets up `app`: the HelpFormatter with `usage`, `footer` after the options, no CLI11 help flag (the caller adds
@@ -19,7 +21,12 @@ void configure_app(CLI::App& app, const std::string& usage, const std::string& f
 /// `value_name` (W, N, ...) as the placeholder.
 template <typename Int>
 CLI::Option* add_integer(CLI::App& app, const std::string& name, Int& value, Int lo, Int hi,
-                         const std::string& value_name, const std::string& description);
+                         const std::string& value_name, const std::string& description) {
+  return app.add_option(name, value, description + ", " + value_name + " in " + range_text(lo, hi))
+      ->check(integer_in(lo, hi))
+      ->option_text(value_name)
+      ->capture_default_str();
+}
 
 /// Parses `args` (argv[1..]) into `app`. Throws std::invalid_argument with CLI11's message (which names the
 /// option) or, for a word no option takes, "unknown option '--x'" / "unexpected argument 'x'" + `stray_hint`.
@@ -30,17 +37,3 @@ void refuse_repeats(const CLI::App& app, const std::vector<std::string>& repeata
 
 }  // namespace dacrt::command_line
 
-#include "command_line/option_checks.h"
-
-namespace dacrt::command_line {
-
-template <typename Int>
-CLI::Option* add_integer(CLI::App& app, const std::string& name, Int& value, Int lo, Int hi,
-                         const std::string& value_name, const std::string& description) {
-  return app.add_option(name, value, description + ", " + value_name + " in " + range_text(lo, hi))
-      ->check(integer_in(lo, hi))
-      ->option_text(value_name)
-      ->capture_default_str();
-}
-
-}  // namespace dacrt::command_line

@@ -49,10 +49,17 @@ Int parse_integer(const std::string& what, const std::string& text, Int lo, Int 
   return value;
 }
 
-/// The CLI11 check of an integer option: integer_problem() as its message.
+/// The CLI11 check of an integer option: integer_problem() as its message. A good value is rewritten in plain
+/// decimal, because CLI11 then converts with strtoll(..., 0), which would read "010" as octal 8.
 template <typename Int>
 CLI::Validator integer_in(Int lo, Int hi) {
-  return CLI::Validator([lo, hi](std::string& text) { return integer_problem(text, lo, hi); }, range_text(lo, hi));
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        std::string problem = integer_problem(text, lo, hi);
+        if (problem.empty()) text = std::to_string(parse_integer("", text, lo, hi));
+        return problem;
+      },
+      range_text(lo, hi));
 }
 
 /// What is wrong with `text` as a finite decimal number in [lo, hi]; empty when nothing is.

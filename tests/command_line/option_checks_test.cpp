@@ -64,6 +64,13 @@ TEST(CommandLineParser, ErrorsNameTheOptionAndWordsNoOptionTakes) {
   {
     CLI::App app;
     make(app, n, flag);
+    // Decimal, as the message says: CLI11's own conversion would take a leading 0 for octal ("08" invalid).
+    EXPECT_EQ(parse_error(app, {"--count", "08"}), "");
+    EXPECT_EQ(n, 8);
+  }
+  {
+    CLI::App app;
+    make(app, n, flag);
     EXPECT_EQ(parse_error(app, {"--bogus=1"}), "unknown option '--bogus' (see --help)");
   }
   {

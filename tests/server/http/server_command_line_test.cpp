@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/core/service_config.h"
 #include "tests/server/support/server_process.h"
 
 namespace dacrt::server {
@@ -34,6 +35,19 @@ TEST(ServerCommandLine, HelpListsTheOptions) {
   for (const char* option : {"--listen", "--grpc-listen", "--data-dir", "--token", "--workers", "--max-upload-mb",
                              "--max-queued-jobs", "--request-timeout", "DACRT_SERVER_TOKEN"}) {
     EXPECT_NE(help.output.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(ServerCommandLine, HelpShowsTheDefaultsTheServerStartsWith) {
+  const CommandResult help = run_server_binary("--help");
+  ASSERT_EQ(help.exit_status, 0) << help.output;
+  const ServiceLimits limits;
+  for (const std::string& shown :
+       {std::string("(default: 127.0.0.1:8080)"), std::string("(default: 127.0.0.1:50051)"),
+        "(default: " + std::to_string(limits.max_pixel_samples) + ")",
+        "(default: " + std::to_string(limits.max_upload_bytes >> 20) + ")",
+        "(default: " + std::to_string(limits.request_timeout_seconds) + ")", std::string("[1, 256]")}) {
+    EXPECT_NE(help.output.find(shown), std::string::npos) << shown << "\n" << help.output;
   }
 }
 
