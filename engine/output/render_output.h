@@ -1,6 +1,6 @@
 #pragma once
-// What dacrt-render writes: the EXR (colour, optional AOV layers, dacrt/* metadata), the PNG preview and the
-// statistics file.
+// What a render writes, for dacrt-render and dacrt-server alike: the EXR (colour, optional AOV layers, dacrt/*
+// metadata) and text files written atomically.
 
 #include <string>
 

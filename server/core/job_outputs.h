@@ -1,5 +1,5 @@
 #pragma once
-// The files of a succeeded job, exactly what dacrt-render writes for the same job (cli/render_output.h): the EXR
+// The files of a succeeded job, exactly what dacrt-render writes for the same job (output/render_output.h): the EXR
 // with the dacrt/* metadata, the PNG preview at exposure 0 and the statistics report, in <data>/jobs/<id>/.
 
 #include <filesystem>
