@@ -21,7 +21,13 @@ void parse_arguments(CLI::App& app, const std::vector<std::string>& args, const 
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& error) {
-    throw std::invalid_argument(error.what());
+    // CLI11 names a flag given "--flag=value" without its dashes; say it as the user wrote it.
+    const std::string message = error.what(), override_suffix = " was given a disallowed flag override";
+    if (message.ends_with(override_suffix)) {
+      const std::string name = message.substr(0, message.size() - override_suffix.size());
+      throw std::invalid_argument((name.size() == 1 ? "-" : "--") + name + " takes no value");
+    }
+    throw std::invalid_argument(message);
   }
   const std::vector<std::string> extras = app.remaining();
   if (extras.empty()) return;

@@ -23,7 +23,7 @@ template <typename Int>
 CLI::Option* add_integer(CLI::App& app, const std::string& name, Int& value, Int lo, Int hi,
                          const std::string& value_name, const std::string& description) {
   return app.add_option(name, value, description + ", " + value_name + " in " + range_text(lo, hi))
-      ->check(integer_in(lo, hi))
+      ->transform(integer_in(lo, hi))  // a transform, not a check: it may rewrite the text (see integer_in)
       ->option_text(value_name)
       ->capture_default_str();
 }

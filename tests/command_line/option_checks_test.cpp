@@ -81,7 +81,7 @@ TEST(CommandLineParser, ErrorsNameTheOptionAndWordsNoOptionTakes) {
   {
     CLI::App app;
     make(app, n, flag);
-    EXPECT_NE(parse_error(app, {"--flag=yes"}).find("--flag"), std::string::npos);
+    EXPECT_EQ(parse_error(app, {"--flag=yes"}), "--flag takes no value");
   }
   {
     CLI::App app;
