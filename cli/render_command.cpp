@@ -72,18 +72,22 @@ void print_camera(const RenderScene& scene, const RenderSettings& s) {
   std::fflush(stdout);
 }
 
-/// Before a render of many samples: a probe render says how long it will take, printed when that is long.
+/// Before a render of many samples: two probe renders say how long it will take, printed when that is long.
 void print_estimate(const RenderScene& scene, const RenderSettings& s) {
-  const std::optional<RenderSettings> probe = estimate_probe_settings(s);
-  if (!probe) return;
-  const RenderResult measured = render(scene, *probe);
-  const double seconds = estimated_seconds(measured.statistics, job_samples(*probe), job_samples(s));
+  const std::optional<RenderSettings> small = estimate_probe_settings(s);
+  if (!small) return;
+  const RenderSettings large = *estimate_probe_settings(s, 4 * kProbeSamples);
+  const auto time = [&scene](const RenderSettings& probe) {
+    return ProbeTime{job_samples(probe), render(scene, probe).statistics.total_ms / 1000.0};
+  };
+  const ProbeTime small_time = time(*small), large_time = time(large);
+  const double seconds = estimated_seconds(small_time, large_time, job_samples(s));
   if (seconds < kEstimateWorthSayingSeconds) return;
   std::fprintf(stderr,
-               "dacrt-render: %.3g samples (%d x %d x %d spp, %d bounces); a %d x %d x 1 spp probe took %.2f s, so "
-               "expect about %s (Ctrl-C cancels)\n",
-               double(job_samples(s)), s.width, s.height, s.spp, s.bounces, probe->width, probe->height,
-               measured.statistics.total_ms / 1000.0, duration_text(seconds).c_str());
+               "dacrt-render: %.3g samples (%d x %d x %d spp, %d bounces); probes at %d x %d and %d x %d x 1 spp took "
+               "%.2f s and %.2f s, so expect about %s (Ctrl-C cancels)\n",
+               double(job_samples(s)), s.width, s.height, s.spp, s.bounces, small->width, small->height, large.width,
+               large.height, small_time.seconds, large_time.seconds, duration_text(seconds).c_str());
 }
 
 /// Writes what was asked for and returns the names written, for the summary.

@@ -8,10 +8,10 @@ namespace dacrt::cli {
 
 uint64_t job_samples(const RenderSettings& s) { return uint64_t(s.width) * uint64_t(s.height) * uint64_t(s.spp); }
 
-std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job) {
+std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job, uint64_t samples) {
   if (job_samples(job) <= kSamplesWithoutEstimate) return std::nullopt;
   const double pixels = double(job.width) * double(job.height);
-  const double scale = std::min(1.0, std::sqrt(double(kProbeSamples) / pixels));
+  const double scale = std::min(1.0, std::sqrt(double(samples) / pixels));
   RenderSettings probe = job;
   probe.width = std::max(1, int(std::lround(job.width * scale)));
   probe.height = std::max(1, int(std::lround(job.height * scale)));
@@ -20,9 +20,13 @@ std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job)
   return probe;
 }
 
-double estimated_seconds(const RenderStatistics& probe, uint64_t probe_samples, uint64_t job_samples) {
-  const double per_sample_ms = std::max(0.0, probe.total_ms - probe.build_ms) / double(std::max<uint64_t>(1, probe_samples));
-  return (probe.build_ms + per_sample_ms * double(job_samples)) / 1000.0;
+double estimated_seconds(const ProbeTime& small, const ProbeTime& large, uint64_t job_samples) {
+  const double job = double(job_samples);
+  if (large.samples > small.samples && large.seconds > small.seconds) {
+    const double per_sample = (large.seconds - small.seconds) / double(large.samples - small.samples);
+    return small.seconds + per_sample * (job - double(small.samples));
+  }
+  return large.seconds * job / double(std::max<uint64_t>(1, large.samples));
 }
 
 std::string duration_text(double seconds) {

@@ -43,12 +43,22 @@ TEST(RenderEstimate, TheProbeKeepsTheFramingAtOneSampleAndAboutKProbeSamplesPixe
   EXPECT_EQ(probe->camera_pose->eye.y, 2.f);
 }
 
-TEST(RenderEstimate, TheBuildCountsOnceAndTheRestScalesWithSamples) {
-  RenderStatistics probe;
-  probe.build_ms = 500;
-  probe.total_ms = 1500;  // 1 s of tracing and shading for 65536 samples
-  EXPECT_DOUBLE_EQ(estimated_seconds(probe, 65536, 65536), 1.5);
-  EXPECT_DOUBLE_EQ(estimated_seconds(probe, 65536, 100 * 65536), 0.5 + 100.0);
+TEST(RenderEstimate, TheLineThroughTwoProbesCountsTheFixedCostOnce) {
+  // 0.5 s fixed (build, overheads) + 1 s per 65536 samples.
+  const ProbeTime small{65536, 1.5}, large{4 * 65536, 4.5};
+  EXPECT_DOUBLE_EQ(estimated_seconds(small, large, 65536), 1.5);
+  EXPECT_DOUBLE_EQ(estimated_seconds(small, large, 100 * 65536), 0.5 + 100.0);
+  // Noise that makes the larger probe no slower: its own rate, never a negative or falling line.
+  EXPECT_DOUBLE_EQ(estimated_seconds({65536, 2.0}, {4 * 65536, 2.0}, 40 * 65536), 20.0);
+}
+
+TEST(RenderEstimate, TheLargerProbeHasAboutFourTimesTheSamples) {
+  RenderSettings job;
+  job.width = job.height = 4096;
+  job.spp = 8;
+  const RenderSettings small = *estimate_probe_settings(job), large = *estimate_probe_settings(job, 4 * kProbeSamples);
+  EXPECT_EQ(job_samples(small), kProbeSamples);
+  EXPECT_EQ(job_samples(large), 4 * kProbeSamples);
 }
 
 TEST(RenderEstimate, DurationsReadAsAPersonWouldSayThem) {
