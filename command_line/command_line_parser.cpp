@@ -34,7 +34,7 @@ void parse_arguments(CLI::App& app, const std::vector<std::string>& args, const 
   const std::string& first = extras.front();
   if (first.size() > 1 && first[0] == '-') {
     const std::string name = first.substr(0, first.find('='));
-    throw std::invalid_argument("unknown option '" + name + "' (see --help)");
+    throw std::invalid_argument("unknown option '" + name + "'");  // main() adds where the options are listed
   }
   throw std::invalid_argument("unexpected argument '" + first + "'" + stray_hint);
 }

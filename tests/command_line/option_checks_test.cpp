@@ -71,7 +71,7 @@ TEST(CommandLineParser, ErrorsNameTheOptionAndWordsNoOptionTakes) {
   {
     CLI::App app;
     make(app, n, flag);
-    EXPECT_EQ(parse_error(app, {"--bogus=1"}), "unknown option '--bogus' (see --help)");
+    EXPECT_EQ(parse_error(app, {"--bogus=1"}), "unknown option '--bogus'");
   }
   {
     CLI::App app;
