@@ -27,9 +27,17 @@ void parse_arguments(CLI::App& app, const std::vector<std::string>& args, const 
       const std::string name = message.substr(0, message.size() - override_suffix.size());
       throw std::invalid_argument((name.size() == 1 ? "-" : "--") + name + " takes no value");
     }
+    // "--out: 1 required TEXT missing" names CLI11's type; say what the user lacks.
+    const size_t colon = message.find(": ");
+    if (colon != std::string::npos && message.ends_with(" missing") &&
+        message.find(" required ", colon) != std::string::npos) {
+      throw std::invalid_argument(message.substr(0, colon) + " needs a value");
+    }
     throw std::invalid_argument(message);
   }
-  const std::vector<std::string> extras = app.remaining();
+  std::vector<std::string> extras = app.remaining();
+  // CLI11 files the "--" that ends the options among the unused words; what follows it went to the positionals.
+  std::erase(extras, std::string("--"));
   if (extras.empty()) return;
   const std::string& first = extras.front();
   if (first.size() > 1 && first[0] == '-') {

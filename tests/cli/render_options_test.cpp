@@ -178,6 +178,11 @@ TEST(RenderOptions, ARepeatedOptionIsNamed) {
       << "a value that is not a number is told the range too";
 }
 
+TEST(RenderOptions, EverythingAfterADoubleDashIsTheScene) {
+  EXPECT_EQ(parse_render_options({"--out", "a.exr", "--", "--odd name.glb"}).scene, "--odd name.glb");
+  EXPECT_NE(parse_error({"--out", "a.exr", "--", "a.glb", "--spp"}).find("only one SCENE"), std::string::npos);
+}
+
 TEST(RenderOptions, FreeCameraFillsThePose) {
   const RenderOptions o = parse_render_options(
       {"--eye", "1,2.5,-3", "--target", "0,0.5,0", "--fov", "30", "--out", "a.exr"});

@@ -86,7 +86,7 @@ TEST(CommandLineParser, ErrorsNameTheOptionAndWordsNoOptionTakes) {
   {
     CLI::App app;
     make(app, n, flag);
-    EXPECT_NE(parse_error(app, {"--count"}).find("--count"), std::string::npos);
+    EXPECT_EQ(parse_error(app, {"--count"}), "--count needs a value");
   }
   {
     CLI::App app;
