@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmake --install` into a fresh prefix, then the installed programs run from there as a user runs them:
-# every program answers --version, and the installed dacrt-render renders the built-in scene to an EXR that an
-# independent reader (OpenImageIO's iinfo) opens with the right size and channels.
+# every program answers --version, the installed dacrt-render renders the built-in scene to an EXR that an
+# independent reader (OpenImageIO's iinfo) opens with the right size and metadata, and the installed dacrt-server
+# starts, answers GET /healthz and stops on SIGTERM.
 # Usage: installed_programs_test.sh CMAKE BUILD_DIR VERSION PROGRAM...
 set -euo pipefail
 cmake_command=$1 build_dir=$2 version=$3
@@ -31,4 +32,19 @@ cd "$prefix"
 info=$(iinfo -v "$prefix/installed.exr")
 echo "$info" | grep -Eq "16 x +8, 4 channel, float openexr" || { echo "FAIL: iinfo says: $info"; exit 1; }
 echo "$info" | grep -q "dacrt/method: \"ours\"" || { echo "FAIL: no dacrt/method metadata: $info"; exit 1; }
-echo "installed $* to $prefix/bin; the installed dacrt-render wrote a valid 16x8 EXR"
+
+"$prefix/bin/dacrt-server" --data-dir "$prefix/data" --listen 127.0.0.1:0 --grpc-listen 127.0.0.1:0 \
+  > server.out 2> server.err &
+server=$!
+for _ in $(seq 100); do
+  grep -q "listening" server.out && break
+  kill -0 $server 2> /dev/null || { echo "FAIL: the installed dacrt-server exited"; cat server.err; exit 1; }
+  sleep 0.1
+done
+address=$(sed -n 's/.*listening http=\([^ ]*\) .*/\1/p' server.out)
+[[ -n $address ]] || { kill $server; echo "FAIL: no listening line"; cat server.out server.err; exit 1; }
+health=$(curl -s "http://$address/healthz") || true
+kill -TERM $server
+wait $server || { echo "FAIL: dacrt-server did not stop cleanly on SIGTERM"; cat server.err; exit 1; }
+[[ $health == *'"status":"ok"'* ]] || { echo "FAIL: GET /healthz said: $health"; exit 1; }
+echo "installed $* to $prefix/bin; dacrt-render wrote a valid 16x8 EXR, dacrt-server answered /healthz"
