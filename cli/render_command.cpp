@@ -6,8 +6,9 @@
 
 #include "cli/interrupt.h"
 #include "cli/progress_bar.h"
-#include "cli/render_output.h"
-#include "cli/scene_hash.h"
+#include "cli/render_estimate.h"
+#include "output/render_output.h"
+#include "output/scene_hash.h"
 #include "cli/sweep.h"
 #include "cli/sweep_report.h"
 #include "render/render_statistics_json.h"
@@ -59,6 +60,36 @@ RenderResult render_with_progress(const RenderScene& scene, const RenderSettings
   return result;
 }
 
+/// Where the camera is and where it came from, as options the user can edit and pass back (a model whose
+/// bounds include a large invisible ground is framed too far away; this is where to start from).
+void print_camera(const RenderScene& scene, const RenderSettings& s) {
+  const CameraPose pose = choose_camera(scene, s);
+  const std::string source = s.camera_pose      ? "as given"
+                             : s.camera >= 0    ? "the scene's camera " + std::to_string(s.camera)
+                             : !scene.cameras.empty() ? std::string("the scene's first camera")
+                                                      : std::string("automatic: framed to fit the scene's bounds");
+  std::printf("camera (%s): %s\n", source.c_str(), camera_as_options(pose).c_str());
+  std::fflush(stdout);
+}
+
+/// Before a render of many samples: two probe renders say how long it will take, printed when that is long.
+void print_estimate(const RenderScene& scene, const RenderSettings& s) {
+  const std::optional<RenderSettings> small = estimate_probe_settings(s);
+  if (!small) return;
+  const RenderSettings large = *estimate_probe_settings(s, 4 * kProbeSamples);
+  const auto time = [&scene](const RenderSettings& probe) {
+    return ProbeTime{job_samples(probe), render(scene, probe).statistics.total_ms / 1000.0};
+  };
+  const ProbeTime small_time = time(*small), large_time = time(large);
+  const double seconds = estimated_seconds(small_time, large_time, job_samples(s));
+  if (seconds < kEstimateWorthSayingSeconds) return;
+  std::fprintf(stderr,
+               "dacrt-render: %.3g samples (%d x %d x %d spp, %d bounces); probes at %d x %d and %d x %d x 1 spp took "
+               "%.2f s and %.2f s, so expect about %s (Ctrl-C cancels)\n",
+               double(job_samples(s)), s.width, s.height, s.spp, s.bounces, small->width, small->height, large.width,
+               large.height, small_time.seconds, large_time.seconds, duration_text(seconds).c_str());
+}
+
 /// Writes what was asked for and returns the names written, for the summary.
 std::string write_outputs(const RenderOptions& options, const RenderScene& scene, const std::string& hash,
                           const RenderSettings& settings, const RenderResult& result,
@@ -67,8 +98,8 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
   const auto note = [&](const std::string& path) { written += (written.empty() ? "" : ", ") + path; };
   if (!options.out_path.empty()) {
     const ImageMetadata metadata =
-        render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
-    write_render_exr(options.out_path, result, metadata);
+        output::render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
+    output::write_render_exr(options.out_path, result, metadata);
     note(options.out_path);
   }
   if (!options.preview_path.empty()) {
@@ -76,7 +107,7 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
     note(options.preview_path);
   }
   if (!options.stats_path.empty()) {
-    write_text_file(options.stats_path, render_report_json(scene, settings, result, difference));
+    output::write_text_file(options.stats_path, render_report_json(scene, settings, result, difference));
     note(options.stats_path);
   }
   return written;
@@ -117,7 +148,9 @@ int run_render(const RenderOptions& options) {
   }
   const RenderScene scene = load_scene_with_warnings(options.scene);
   // Hashed right after loading, so the hash describes the bytes that were rendered even if the file changes later.
-  const std::string hash = scene_hash(options.scene, scene);
+  const std::string hash = output::scene_hash(options.scene, scene);
+  print_camera(scene, settings);
+  print_estimate(scene, settings);
   const RenderResult result = render_with_progress(scene, settings, options.progress, "dacrt-render:");
   std::optional<ImageDifference> difference;
   if (reference) difference = compare_images(result.color, *reference);
@@ -137,7 +170,7 @@ int run_sweep_command(const RenderOptions& options) {
     scene = load_scene_with_warnings(options.scene);
   } else {
     scene = load_scene_with_warnings(options.scene);
-    const std::string hash = scene_hash(options.scene, *scene);
+    const std::string hash = output::scene_hash(options.scene, *scene);
     const RenderSettings reference_settings = sweep_reference_settings(options.settings, sweep);
     RenderResult result = render_with_progress(*scene, reference_settings, options.progress, "dacrt-render: reference");
     info.method = reference_settings.method;
@@ -153,7 +186,7 @@ int run_sweep_command(const RenderOptions& options) {
       [](const std::string& line) { std::fprintf(stderr, "dacrt-render: sweep %s\n", line.c_str()); },
       [] { return !interrupt_requested(); });
   for (const std::string& path : sweep.outputs) {
-    write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
+    output::write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
   }
   std::printf("%s: %zu renders (%zu spp values x %d bounce settings x %zu methods) against a %s reference\n",
               scene->name.c_str(), table.rows.size(), sweep_spp_series(sweep.spp_max).size(), sweep.bounces_max + 1,

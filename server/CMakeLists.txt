@@ -23,7 +23,7 @@ add_library(dacrt_service_core STATIC
   core/worker_pool.cpp
 )
 target_include_directories(dacrt_service_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::cli dacrt::render
+target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::output dacrt::render
   PRIVATE nlohmann_json::nlohmann_json)
 add_library(dacrt::service_core ALIAS dacrt_service_core)
 
@@ -58,5 +58,6 @@ add_executable(dacrt-server
   server_main.cpp
   server_options.cpp
 )
-target_link_libraries(dacrt-server PRIVATE dacrt::service_http dacrt::service_grpc)
+target_link_libraries(dacrt-server PRIVATE dacrt::service_http dacrt::service_grpc dacrt::command_line)
 target_compile_definitions(dacrt-server PRIVATE DACRT_VERSION="${PROJECT_VERSION}")
+install(TARGETS dacrt-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
