@@ -42,9 +42,9 @@ bool ProgressBar::update(const RenderProgress& progress) {
     const double elapsed = elapsed_seconds();
     std::string line = label_ + " " + progress_bar_text(progress.fraction, 30) + " bounce " +
                        std::to_string(progress.bounce) + " " + progress.phase + ", " + seconds_text(elapsed);
-    // The remaining time assumes the rest goes as fast as what is done; early phases make it rough.
-    if (progress.fraction > 0.02 && progress.fraction < 1.0) {
-      line += ", ~" + seconds_text(elapsed * (1.0 - progress.fraction) / progress.fraction) + " left";
+    // The renderer's estimate: the work left at the time per ray measured so far (none before a first phase).
+    if (progress.eta_seconds >= 0.0 && progress.fraction < 1.0) {
+      line += ", ~" + seconds_text(progress.eta_seconds) + " left";
     }
     if (terminal_) {
       std::fprintf(stream_, "\r%s\033[K", line.c_str());  // ESC[K clears what a longer earlier line left

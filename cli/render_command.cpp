@@ -53,6 +53,10 @@ RenderResult render_with_progress(const RenderScene& scene, const RenderSettings
   ProgressBar bar(stderr, ProgressBar::stderr_is_terminal(), verbose, label);
   RenderResult result = render(scene, settings, [&](const RenderProgress& p) { return bar.update(p); });
   bar.finish("rendered " + scene.name + " with " + settings.method + " in " + seconds(result.statistics.total_ms));
+  // Loud, on stderr: a black image with exit status 0 must not pass unnoticed (nothing emits light).
+  for (const std::string& warning : result.statistics.warnings) {
+    std::fprintf(stderr, "dacrt-render: warning: %s\n", warning.c_str());
+  }
   if (result.statistics.nonfinite_pixels > 0) {
     std::fprintf(stderr, "dacrt-render: warning: %llu pixels are NaN or infinite\n",
                  static_cast<unsigned long long>(result.statistics.nonfinite_pixels));
@@ -103,7 +107,7 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
     note(options.out_path);
   }
   if (!options.preview_path.empty()) {
-    write_png_preview(options.preview_path, result.color, options.preview_exposure);
+    write_png_preview(options.preview_path, result.color, options.preview_exposure, options.preview_view);
     note(options.preview_path);
   }
   if (!options.stats_path.empty()) {

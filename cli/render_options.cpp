@@ -63,7 +63,7 @@ std::string method_problem(const std::string& text) {
 Vec3f parse_environment(const std::string& option, const std::string& text) {
   const std::vector<std::string> parts = command_line::split_list(option, text);
   if (parts.size() != 1 && parts.size() != 3) {
-    throw std::invalid_argument(option + ": expected R,G,B (or one grey value), got '" + text + "'");
+    throw std::invalid_argument(option + ": expected R,G,B, one grey value or auto, got '" + text + "'");
   }
   float rgb[3];
   for (int c = 0; c < 3; ++c) {
@@ -93,7 +93,7 @@ const std::vector<std::string>& sweep_only_options() {
 /// What the command line holds as text until it is checked as a whole (lists, vectors, the camera).
 struct RawArguments {
   std::vector<std::string> scenes;
-  std::string environment, methods, eye, target, up;
+  std::string environment, methods, eye, target, up, view;
   float fov = CameraPose{}.vertical_fov_degrees;
 };
 
@@ -150,7 +150,8 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
               "the scene's camera I (0-based); -1 = its first, or a camera framing the scene")
       ->group(job);
   app.add_option("--environment", raw.environment,
-                 "constant environment radiance R,G,B, linear (or one grey value; default 0)")
+                 "constant environment radiance R,G,B, linear (or one grey value; default 0), or auto: a white sky\n"
+                 "(radiance 1) where nothing in the scene emits light, else none")
       ->option_text("R,G,B")
       ->group(job);
   app.add_option("--environment-map", s.environment_map,
@@ -218,7 +219,12 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
       ->check(file_name({".png"}))
       ->option_text("F")
       ->group(files);
-  app.add_option("--exposure", o.preview_exposure, "stops the preview is brightened by before tone mapping")
+  app.add_option("--view", raw.view,
+                 "the preview's view transform: standard (clamped, radiance 1 is white), filmic (ACES) or\n"
+                 "reinhard (default standard)")
+      ->option_text("V")
+      ->group(files);
+  app.add_option("--exposure", o.preview_exposure, "stops the preview is brightened by before the view transform")
       ->check(command_line::number_in(-64, 64))
       ->option_text("STOPS")
       ->capture_default_str()
@@ -378,7 +384,20 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
   if (o.help || o.version) return o;
 
   if (o.settings.threads == 0) o.settings.threads = logical_cpus();
-  if (app.count("--environment")) o.settings.environment = parse_environment("--environment", raw.environment);
+  if (app.count("--environment")) {
+    if (raw.environment == "auto") {
+      o.settings.environment_auto = true;
+    } else {
+      o.settings.environment = parse_environment("--environment", raw.environment);
+    }
+  }
+  if (app.count("--view")) {
+    try {
+      o.preview_view = parse_view_transform(raw.view);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--") + e.what());
+    }
+  }
   if (app.count("--methods")) {
     for (const std::string& m : command_line::split_list("--methods", raw.methods)) {
       if (std::find(o.sweep.methods.begin(), o.sweep.methods.end(), m) != o.sweep.methods.end()) {

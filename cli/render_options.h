@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "image/tone_map.h"
 #include "render/render_settings.h"
 
 namespace dacrt::cli {
@@ -25,7 +26,8 @@ struct RenderOptions {
   std::string out_path;        ///< .exr; with --sweep: the reference image
   std::string stats_path;      ///< JSON statistics (schema in the README); with --sweep: the reference's
   std::string preview_path;    ///< .png, tone-mapped
-  float preview_exposure = 0;  ///< stops, applied before tone mapping
+  float preview_exposure = 0;  ///< stops, applied before the view transform
+  ViewTransform preview_view = ViewTransform::standard;  ///< --view
   std::string reference_path;  ///< .exr to compare against; with --sweep: used instead of rendering one
   bool progress = false;       ///< show progress on stderr even when it is not a terminal
   /// Jobs above the server's default limits (render/job_limits.h) are refused unless one of these says otherwise.

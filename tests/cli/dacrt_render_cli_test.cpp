@@ -272,6 +272,58 @@ TEST(DacrtRenderCli, ProgressOnlyOnRequestWhenNotATerminalButAlwaysAFinalLine) {
   EXPECT_EQ(verbose.err.find('\r'), std::string::npos) << "carriage returns in a log file";
 }
 
+/// One quad facing the camera, with the default material: no light, nothing emissive.
+std::string unlit_quad(const TempDir& dir) {
+  scene_testing::GltfWriter w;
+  const std::vector<Vec3f> quad = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
+  const int mesh = w.add_mesh(w.add_positions(quad), w.add_indices(indices));
+  w.set_scene({w.add_node({{"mesh", mesh}})});
+  return w.write_embedded(dir, "unlit.gltf");
+}
+
+TEST(DacrtRenderCli, UnlitScenesWarnOnStderrAndEnvironmentAutoLightsThem) {
+  TempDir dir;
+  const std::string scene = unlit_quad(dir);
+  std::vector<std::string> dark = small_job({"--out", "dark.exr", "--preview", "dark.png"});
+  dark.insert(dark.begin(), scene);
+  const CliRun black = run_cli(dir, dark);
+  ASSERT_EQ(black.exit_status, 0) << black.err;
+  EXPECT_NE(black.err.find("warning: nothing in the scene emits light and the environment is black"),
+            std::string::npos) << black.err;
+  float brightest = 0.f;
+  const ImageRGBA dark_image = read_image(dir.file("dark.exr"));
+  for (size_t i = 0; i < dark_image.pixels.size(); i += 4) brightest = std::max(brightest, dark_image.pixels[i]);
+  EXPECT_EQ(brightest, 0.f);
+
+  std::vector<std::string> sky = small_job({"--out", "sky.exr", "--preview", "sky.png", "--environment", "auto",
+                                            "--stats", "sky.json"});
+  sky.insert(sky.begin(), scene);
+  const CliRun lit = run_cli(dir, sky);
+  ASSERT_EQ(lit.exit_status, 0) << lit.err;
+  EXPECT_NE(lit.err.find("warning: nothing in the scene emits light: lit by a constant white environment"),
+            std::string::npos) << lit.err;
+  const nlohmann::json stats = nlohmann::json::parse(read_text(dir.file("sky.json")));
+  EXPECT_EQ(stats["lit_by_auto_environment"], true);
+  EXPECT_EQ(stats["job"]["environment_auto"], true);
+  // Lit now: the grey quad (base colour 0.8) under a sky of 1 reflects about 0.8, which the standard view shows
+  // as sRGB(0.8) = 231 of 255; Reinhard (the old preview) would have shown it as 168.
+  const ImageRGBA lit_image = read_image(dir.file("sky.exr"));
+  float lit_brightest = 0.f;
+  for (size_t i = 0; i < lit_image.pixels.size(); i += 4) lit_brightest = std::max(lit_brightest, lit_image.pixels[i]);
+  EXPECT_GT(lit_brightest, 0.5f);
+  const ImageRGBA preview = read_image(dir.file("sky.png"));
+  float preview_brightest = 0.f;
+  for (size_t i = 0; i < preview.pixels.size(); i += 4) preview_brightest = std::max(preview_brightest, preview.pixels[i]);
+  EXPECT_GT(preview_brightest * 255.f, 200.f);
+  // --view names its values when given a bad one.
+  std::vector<std::string> bad = small_job({"--out", "x.exr", "--view", "agx"});
+  const CliRun refused = run_cli(dir, bad);
+  EXPECT_NE(refused.exit_status, 0);
+  EXPECT_NE(refused.err.find("--view: 'agx' is not a view transform (standard, filmic or reinhard)"),
+            std::string::npos) << refused.err;
+}
+
 TEST(DacrtRenderCli, GlbSceneHashIsTheFileSha256) {
   TempDir dir;
   scene_testing::GltfWriter w;

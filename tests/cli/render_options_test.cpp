@@ -69,6 +69,10 @@ TEST(RenderOptions, DefaultsAndEveryJobOption) {
   const unsigned cpus = std::thread::hardware_concurrency();
   EXPECT_EQ(d.settings.threads, cpus == 0 ? 1 : int(cpus));
   EXPECT_EQ(parse_render_options({"--out", "x.exr", "--environment", "0.25"}).settings.environment.y, 0.25f);
+  EXPECT_FALSE(d.settings.environment_auto);
+  EXPECT_TRUE(parse_render_options({"--out", "x.exr", "--environment", "auto"}).settings.environment_auto);
+  EXPECT_EQ(d.preview_view, ViewTransform::standard);
+  EXPECT_EQ(parse_render_options({"--out", "x.exr", "--view", "filmic"}).preview_view, ViewTransform::filmic);
 }
 
 TEST(RenderOptions, EveryBadArgumentNamesTheOption) {
@@ -94,6 +98,8 @@ TEST(RenderOptions, EveryBadArgumentNamesTheOption) {
       {{"--out", "a.png"}, "--out"},
       {{"--out", "a.exr", "--preview", "p.jpg"}, "--preview"},
       {{"--out", "a.exr", "--exposure", "inf"}, "--exposure"},
+      {{"--out", "a.exr", "--view", "aces"}, "--view"},
+      {{"--environment", "automatic", "--out", "a.exr"}, "--environment"},
       {{"--out", "a.exr", "--bins", "1"}, "--bins"},
       {{"--out", "a.exr", "--leaf-triangles", "1"}, "--leaf-triangles"},
       {{"--out", "a.exr", "--bogus"}, "--bogus"},
