@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "bench_option_refusal.h"
 #include "bench_options.h"
 
 namespace dacrt::bench {
@@ -55,15 +56,7 @@ TEST(BenchOptions, ReadmeUsageBlockMatchesHelp) {
 }
 
 TEST(BenchOptions, ParsingRefusesBadValuesByName) {
-  const auto refused = [](std::vector<std::string> args, const std::string& named) {
-    try {
-      parse_bench_options(args);
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
-      return;
-    }
-    ADD_FAILURE() << "accepted " << args[0];
-  };
+  const auto refused = expect_refused;
   refused({"--sizes", "512,,1024"}, "--sizes");
   refused({"--sizes", "0"}, "[1, 65535]");
   refused({"--sizes", "512,512"}, "given twice");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_methods.h"
+#include "bench_option_refusal.h"
 #include "bench_options.h"
 #include "bench_runner.h"
 #include "report_json.h"
@@ -76,15 +77,7 @@ TEST(BenchTiming, NewOptionsParseAndRefuseBadValuesByName) {
     EXPECT_TRUE(is_dacrt_method(m)) << m;
     EXPECT_FALSE(variant_base(m).empty()) << m;
   }
-  const auto refused = [](std::vector<std::string> args, const std::string& named) {
-    try {
-      parse_bench_options(args);
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
-      return;
-    }
-    ADD_FAILURE() << "accepted " << args[0];
-  };
+  const auto refused = expect_refused;
   refused({"--skip-alpha", "1.5"}, "--skip-alpha");
   refused({"--sampling-saving", "x"}, "--sampling-saving");
   refused({"--samples", "0"}, "--samples");
