@@ -30,6 +30,8 @@ find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Scene uploads in a .zip or .tar(.gz): CMake's FindLibArchive module (Debian's libarchive-dev).
+find_package(LibArchive REQUIRED)
 
 # Bit-identical results across ISAs and between DACRT and the brute-force oracle need the same IEEE operations
 # everywhere: no fused multiply-add contraction, no fast-math.

@@ -20,18 +20,35 @@ paths:
   /v1/scenes:
     post:
       operationId: uploadScene
-      summary: Upload a scene (content-addressed; uploading the same bytes again returns the stored scene)
+      summary: Upload a scene (content-addressed; uploading the same scene again returns the stored scene)
       description: |
-        Either one .glb as the body (Content-Type model/gltf-binary or application/octet-stream; its name from
-        ?name=), a .gltf with only embedded (data:) buffers (model/gltf+json), or multipart/form-data whose parts
-        each carry a filename: one .gltf plus the buffers and images it names. File names are plain names (no
-        folders). A scene that the loader refuses is answered 400 with the loader's message.
+        The body is one of:
+        - one .glb (model/gltf-binary, or application/octet-stream unless ?name= ends in an archive suffix), or a
+          .gltf with only embedded (data:) buffers (model/gltf+json). It is stored under ?name= when that is a
+          plain file name ending in .glb (.gltf), else as scene.glb (scene.gltf).
+        - one archive of a model folder: application/zip, application/x-tar, application/gzip (a .tar.gz), or
+          application/octet-stream with ?name= ending in .zip, .tar, .tar.gz or .tgz.
+        - multipart/form-data: parts with a filename are the scene's files (one .gltf plus the buffers and
+          images it names, or a single .glb, or a single archive); one part without a filename may be the field
+          `name`, the scene's name (then ?name= must be absent); any other part without a filename is refused.
+        File names, archive entries and the glTF's URIs (which resolve against the scene file's folder) are
+        relative paths of '/'-separated plain names ("textures/a.png"): "..", ".", an absolute path, a URL or
+        drive letter (':' in the first name), a backslash, an empty name or one starting with '.' is refused
+        (400). An archive holds exactly one .gltf or .glb at any depth; its files the scene does not name, hidden
+        files and __MACOSX/ are not stored (a warning lists them); symbolic links, hard links and devices are
+        refused; its decompressed bytes count against the upload limit as they are read (413) and its entries
+        against the file limit (413). A buffer that was not sent is refused; a texture that is missing,
+        undecodable or over the server's texture limits is a warning on the Scene. A scene that the loader
+        refuses is answered 400 with the loader's message.
       parameters:
         - name: name
           in: query
           required: false
-          description: the file name of a single-file body (default scene.glb / scene.gltf)
-          schema: {type: string, maxLength: 255, pattern: '^[^/\\.][^/\\]*\.(glb|gltf)$'}
+          description: |
+            the scene's name (Scene.name); default: the archive's file name, else the scene file's name without
+            folders, or the folder's name for a generic scene.gltf / scene.glb. For a single-file body it also
+            picks the stored file name and, for application/octet-stream, whether the body is an archive.
+          schema: {type: string, minLength: 1, maxLength: 128, pattern: '^(?! )(?!.* $)[^\x00-\x1f\x7f-\x9f]+$'}
       requestBody:
         required: true
         content:
@@ -41,9 +58,17 @@ paths:
             schema: {type: string, format: binary}
           model/gltf+json:
             schema: {type: string, format: binary}
+          application/zip:
+            schema: {type: string, format: binary}
+          application/x-tar:
+            schema: {type: string, format: binary}
+          application/gzip:
+            schema: {type: string, format: binary}
           multipart/form-data:
             schema:
               type: object
+              properties:
+                name: {type: string, minLength: 1, maxLength: 128, pattern: '^(?! )(?!.* $)[^\x00-\x1f\x7f-\x9f]+$'}
               additionalProperties: {type: string, format: binary}
       responses:
         '201':
@@ -458,8 +483,9 @@ components:
     Scene:
       type: object
       properties:
-        id: {type: string}
-        name: {type: string}
+        id: {type: string, description: "SHA-256 of the scene file's bytes, then its buffers' and images' (dacrt/sceneHash without sha256:); a built-in scene's name"}
+        name: {type: string, description: the client's name for the scene, or one derived from its files}
+        file: {type: string, description: "the scene file's path inside the upload (model/scene.gltf); empty for built-in scenes"}
         builtin: {type: boolean}
         triangles: {$ref: '#/components/schemas/UInt64'}
         bounds: {$ref: '#/components/schemas/Bounds'}
@@ -469,7 +495,7 @@ components:
         cameras: {type: integer, format: int64, minimum: 0}
         textures: {type: integer, format: int64, minimum: 0}
         sizeBytes: {$ref: '#/components/schemas/UInt64'}
-        warnings: {type: array, items: {type: string}}
+        warnings: {type: array, items: {type: string}, description: "what the loader repaired or ignored (missing, undecodable or oversized textures), and an archive's files that were not stored"}
         createdAt: {type: string, format: date-time}
     ListScenesResponse:
       type: object

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libtbb-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev
   libopenimageio-dev openimageio-tools libssl-dev
-  libcpp-httplib-dev libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  libcpp-httplib-dev libarchive-dev libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   curl
 )
 install_missing_packages dependencies "${packages[@]}"

@@ -7,7 +7,7 @@ source "$(dirname "$0")/lib/install_missing_packages.sh"
 
 packages=(
   libembree3-3 libtbb12 libopenimageio2.4 libtinygltf2d libssl3
-  libgrpc++1.51 libgrpc29 libprotobuf32 libcpp-httplib0.11
+  libgrpc++1.51 libgrpc29 libprotobuf32 libcpp-httplib0.11 libarchive13
   ca-certificates curl
 )
 if [ "${1:-}" = "--list" ]; then

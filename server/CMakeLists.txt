@@ -17,14 +17,17 @@ add_library(dacrt_service_core STATIC
   core/metrics.cpp
   core/proto_json.cpp
   core/rfc3339_time.cpp
+  core/scene_archive.cpp
   core/scene_description.cpp
+  core/scene_name.cpp
   core/scene_store.cpp
   core/scene_upload_check.cpp
+  core/upload_path.cpp
   core/worker_pool.cpp
 )
 target_include_directories(dacrt_service_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::cli dacrt::render
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json LibArchive::LibArchive)
 add_library(dacrt::service_core ALIAS dacrt_service_core)
 
 add_library(dacrt_service_http STATIC

@@ -87,7 +87,8 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
     static const std::set<std::string> known{
         "--listen",         "--grpc-listen",       "--data-dir",         "--token",
         "--workers",        "--threads-per-job",   "--max-upload-mb",    "--max-queued-jobs",
-        "--max-pixel-samples", "--max-bounces",    "--request-timeout"};
+        "--max-pixel-samples", "--max-bounces",    "--request-timeout",  "--max-upload-files",
+        "--max-texture-pixels", "--max-texture-mb"};
     if (!known.contains(option)) {
       throw std::invalid_argument(option.starts_with("-") ? option + ": unknown option"
                                                           : "'" + option + "': unexpected argument");
@@ -117,6 +118,13 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
       options.config.threads_per_job = parse_integer<int>(option, value, 0, 4096);
     } else if (option == "--max-upload-mb") {
       limits.max_upload_bytes = parse_integer<uint64_t>(option, value, 1, 65536) << 20;
+    } else if (option == "--max-upload-files") {
+      limits.max_upload_files = parse_integer<uint64_t>(option, value, 1, 1'000'000);
+    } else if (option == "--max-texture-pixels") {
+      // The image readers' own ceiling (engine/image/image_io.h: kMaxImagePixels, 2^28).
+      limits.max_texture_pixels = parse_integer<int64_t>(option, value, 1, int64_t(1) << 28);
+    } else if (option == "--max-texture-mb") {
+      limits.max_texture_bytes = parse_integer<uint64_t>(option, value, 1, 1 << 20) << 20;
     } else if (option == "--max-queued-jobs") {
       limits.max_queued_jobs = parse_integer<int>(option, value, 1, 1'000'000);
     } else if (option == "--max-pixel-samples") {
@@ -156,7 +164,12 @@ proto/openapi.yaml) and the gRPC RenderService, over one job queue and one data 
                             (default: the environment variable DACRT_SERVER_TOKEN; unset: no authentication)
   --workers N               jobs rendered at once (default 1)
   --threads-per-job N       threads of a job that asks for 0 (default 0: hardware threads / workers)
-  --max-upload-mb N         largest scene upload, all files together (default 256)
+  --max-upload-mb N         largest scene upload, all files together, an archive's decompressed (default 256)
+  --max-upload-files N      most files in one upload, or entries in an uploaded archive (default 10000)
+  --max-texture-pixels N    largest texture of an uploaded scene, width * height; larger ones are ignored
+                            with a warning (default 67108864, 8192 x 8192)
+  --max-texture-mb N        decoded textures of one scene together (16 bytes a pixel); textures past it
+                            are ignored with a warning (default 2048)
   --max-queued-jobs N       queued jobs before submissions get 429 (default 256)
   --max-pixel-samples N     largest width * height * spp of a job (default 268435456)
   --max-bounces N           largest bounces of a job (default 32)

@@ -118,11 +118,12 @@ ImageRGBA read_image(const std::string& path) {
   return read_rgba(*in, path);
 }
 
-ImageRGBA read_image_from_memory(const void* data, size_t size, const std::string& name) {
+namespace {
+
+/// An OpenImageIO reader over `memory` (which must outlive it), its header read; the bytes choose the reader.
+InputPtr open_memory(OIIO::Filesystem::IOMemReader& memory, const void* data, size_t size, const std::string& name) {
   if (data == nullptr || size == 0) fail(name, "no bytes (an empty buffer)");
   const auto* bytes = static_cast<const unsigned char*>(data);
-  // Declared before `in` so that it outlives the reader, which keeps a pointer to it.
-  OIIO::Filesystem::IOMemReader memory(data, size);
   OIIO::ImageSpec config = read_config();
   // OpenImageIO 2.4 readers take an IOProxy from the "oiio:ioproxy" pointer attribute of the open() hints.
   OIIO::Filesystem::IOProxy* proxy = &memory;
@@ -141,8 +142,24 @@ ImageRGBA read_image_from_memory(const void* data, size_t size, const std::strin
     OIIO::ImageSpec ignored;
     if (!in->open(name, ignored, config)) fail(name, reason(in->geterror()));
   }
+  return in;
+}
+
+}  // namespace
+
+ImageRGBA read_image_from_memory(const void* data, size_t size, const std::string& name) {
+  // Declared before `in` so that it outlives the reader, which keeps a pointer to it.
+  OIIO::Filesystem::IOMemReader memory(data, size);
+  InputPtr in = open_memory(memory, data, size, name);
   require_flat_image(in->spec(), name);
   return read_rgba(*in, name);
+}
+
+ImageHeader read_image_header_from_memory(const void* data, size_t size, const std::string& name) {
+  OIIO::Filesystem::IOMemReader memory(data, size);
+  InputPtr in = open_memory(memory, data, size, name);
+  const OIIO::ImageSpec& spec = in->spec();
+  return ImageHeader{spec.width, spec.height, spec.nchannels};
 }
 
 ImageMetadata read_image_metadata(const std::string& path) {

@@ -27,6 +27,15 @@ ImageRGBA read_image(const std::string& path);
 /// to guess the format.
 ImageRGBA read_image_from_memory(const void* data, size_t size, const std::string& name);
 
+/// What an image file declares about itself, read from its header only (no pixel is decoded or allocated).
+struct ImageHeader {
+  int width = 0, height = 0, channels = 0;
+  int64_t pixels() const { return int64_t(width) * int64_t(height); }
+};
+/// The header of the image in `data` (as read_image_from_memory would open it). Throws ImageError when no reader
+/// takes the bytes or the header is broken; the limits above are not applied, so a caller can apply its own.
+ImageHeader read_image_header_from_memory(const void* data, size_t size, const std::string& name);
+
 /// Attributes written into an EXR header. Our own go under the "dacrt/" namespace (dacrt/method, dacrt/spp...).
 struct ImageMetadata {
   std::vector<std::pair<std::string, std::string>> strings;

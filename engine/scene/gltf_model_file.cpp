@@ -71,6 +71,17 @@ bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::st
   return true;
 }
 
+/// tinygltf looks for an external file beside the glTF file and then in the process's working folder (its
+/// search paths are {base_dir, "."}). The glTF specification resolves a relative URI against the file's own
+/// location only, and a service that loads uploads from a folder of its own must not read the working folder's
+/// files, so a candidate outside the base folder is reported as not there. `user_data`: the base folder with a
+/// trailing '/', or empty when the glTF file is in the working folder (both candidates are then the same file).
+bool file_exists_below_base(const std::string& path, void* user_data) {
+  const std::string& prefix = *static_cast<const std::string*>(user_data);
+  if (!prefix.empty() && path.compare(0, prefix.size(), prefix) != 0) return false;
+  return tinygltf::FileExists(path, nullptr);
+}
+
 }  // namespace
 
 tinygltf::Model read_gltf_model(const std::string& path, ImageBytes images) {
@@ -82,7 +93,11 @@ tinygltf::Model read_gltf_model(const std::string& path, ImageBytes images) {
   std::vector<unsigned char> bytes = read_file(path);
   if (bytes.empty()) throw SceneError(path + ": the file is empty");
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  const std::string base_prefix = base_dir.empty() || base_dir.back() == '/' ? base_dir : base_dir + "/";
   tinygltf::TinyGLTF loader;
+  tinygltf::FsCallbacks files{&file_exists_below_base, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile,
+                              &tinygltf::WriteWholeFile, const_cast<std::string*>(&base_prefix)};
+  loader.SetFsCallbacks(files);
   loader.SetImageLoader(images == ImageBytes::skip ? &skip_image : &keep_encoded_image, nullptr);
   tinygltf::Model model;
   std::string err, warn;

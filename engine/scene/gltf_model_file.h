@@ -21,7 +21,8 @@ enum class ImageBytes {
 };
 
 /// Checks the extension (.gltf or .glb, any case), reads and parses the file and refuses required extensions
-/// that change how geometry is stored. Throws SceneError naming the file.
+/// that change how geometry is stored. External buffers and images are read from the file's folder only (not
+/// also from the working folder, as tinygltf would). Throws SceneError naming the file.
 tinygltf::Model read_gltf_model(const std::string& path, ImageBytes images);
 
 /// Throws SceneError when the scene has no triangles, else validate_mesh's errors.

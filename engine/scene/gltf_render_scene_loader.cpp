@@ -39,7 +39,7 @@ void warn_about_extensions(const tinygltf::Model& model, const std::string& path
 
 }  // namespace
 
-RenderScene load_render_scene(const std::string& path) {
+RenderScene load_render_scene(const std::string& path, const TextureLimits& texture_limits) {
   const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
   const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path);
 
@@ -57,7 +57,7 @@ RenderScene load_render_scene(const std::string& path) {
   scene.uvs = std::move(shading.uvs);
   scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
 
-  gltf::TextureTable textures(model, path, scene.warnings);
+  gltf::TextureTable textures(model, path, scene.warnings, texture_limits);
   for (size_t m = 0; m < model.materials.size(); ++m) {
     scene.materials.push_back(gltf::read_material(model, m, textures, path, scene.warnings));
   }

@@ -3,11 +3,22 @@
 // load_gltf_geometry, plus shading normals, TEXCOORD_0, materials with their decoded textures, punctual lights
 // and perspective cameras.
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
+#include "image/image_io.h"
 #include "scene/render_scene.h"
 
 namespace dacrt {
+
+/// How much memory a file's textures may take once decoded (each pixel is 4 floats, 16 bytes, per copy), so
+/// that a service can load files it did not write. Both are checked against the size an image declares in its
+/// header, before it is decoded; a texture over either is a warning and is ignored (its slots use the factor).
+struct TextureLimits {
+  int64_t max_pixels = kMaxImagePixels;  ///< one texture's width * height
+  uint64_t max_total_bytes = std::numeric_limits<uint64_t>::max();  ///< all decoded textures of the file together
+};
 
 /// Loads `path` (.gltf with external or data-URI buffers and images, or .glb), using the scene and node
 /// transforms as load_gltf_geometry does; its triangles are the same, in the same order.
@@ -22,11 +33,13 @@ namespace dacrt {
 ///   emissive ones converted from sRGB to linear (a separate copy when an image also serves as data).
 /// - lights: KHR_lights_punctual nodes in node order; cameras: perspective camera nodes in node order.
 /// - warnings: everything repaired or ignored. A missing or undecodable texture is one of them (the slot is
-///   -1, so the factor applies), as are out-of-range factors (clamped) and unsupported extensions.
+///   -1, so the factor applies), and so is one over the TextureLimits, as are out-of-range factors (clamped)
+///   and unsupported extensions.
 ///
 /// Throws SceneError with load_gltf_geometry's messages for a bad file, and for an out-of-range material or
 /// light index, attribute counts that differ from POSITION's, or a camera or light node whose transform gives
 /// no usable pose.
-RenderScene load_render_scene(const std::string& path);
+/// `textures`: the defaults are dacrt-render's (any image the readers take, no total budget).
+RenderScene load_render_scene(const std::string& path, const TextureLimits& textures = {});
 
 }  // namespace dacrt

@@ -109,6 +109,24 @@ TextureSlot TextureTable::request(int texture_index, int tex_coord, bool has_tex
   return slot;
 }
 
+std::string TextureTable::over_limits(const ImageHeader& header, size_t copies) const {
+  const std::string size = std::to_string(header.width) + "x" + std::to_string(header.height);
+  if (header.width <= 0 || header.height <= 0) return {};  // the decoder gives the better message
+  if (header.pixels() > limits_.max_pixels) {
+    return "its declared size " + size + " is over the limit of " + std::to_string(limits_.max_pixels) +
+           " pixels per texture";
+  }
+  const uint64_t bytes = uint64_t(header.pixels()) * sizeof(float) * 4 * copies;
+  if (bytes > limits_.max_total_bytes || decoded_bytes_ > limits_.max_total_bytes - bytes) {
+    constexpr uint64_t kMiB = uint64_t(1) << 20;
+    return "its declared size " + size + " (" + std::to_string((bytes + kMiB - 1) / kMiB) +
+           " MiB decoded) is more than is left of the scene's decoded-texture budget of " +
+           std::to_string(limits_.max_total_bytes / kMiB) + " MiB (" + std::to_string(decoded_bytes_ / kMiB) +
+           " MiB used by the textures before it)";
+  }
+  return {};
+}
+
 bool TextureTable::image_bytes(size_t image_index, const unsigned char*& data, size_t& size, std::string& name,
                                std::string& problem) {
   const tinygltf::Image& image = model_.images[image_index];
@@ -153,7 +171,9 @@ std::vector<ImageRGBA> TextureTable::decode(std::vector<Material>& materials) {
     ImageRGBA pixels;
     if (image_bytes(image_index, data, size, name, problem)) {
       try {
-        pixels = read_image_from_memory(data, size, name);
+        // The header first: a damaged or hostile file may declare gigapixels, which must never be allocated.
+        problem = over_limits(read_image_header_from_memory(data, size, name), requests.size());
+        if (problem.empty()) pixels = read_image_from_memory(data, size, name);
       } catch (const ImageError& e) {
         problem = std::string("cannot be decoded: ") + e.what();
       } catch (const std::exception& e) {
@@ -168,6 +188,7 @@ std::vector<ImageRGBA> TextureTable::decode(std::vector<Material>& materials) {
            problem + "; " + join(users) + " fall back to the factor");
       continue;
     }
+    decoded_bytes_ += uint64_t(pixels.pixels.size()) * sizeof(float) * requests.size();
     for (size_t i = 0; i < requests.size(); ++i) {
       const size_t r = requests[i];
       // One copy per encoding; the last user takes the decoded pixels themselves.

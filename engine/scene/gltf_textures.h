@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "image/image.h"
+#include "scene/gltf_render_scene_loader.h"
 #include "scene/render_scene.h"
 
 namespace dacrt::gltf {
@@ -26,8 +27,9 @@ float srgb_to_linear(float encoded);
 class TextureTable {
  public:
   /// Warnings go to `warnings`; the references must outlive the table.
-  TextureTable(const tinygltf::Model& model, const std::string& source, std::vector<std::string>& warnings)
-      : model_(model), source_(source), warnings_(warnings) {}
+  TextureTable(const tinygltf::Model& model, const std::string& source, std::vector<std::string>& warnings,
+               TextureLimits limits = {})
+      : model_(model), source_(source), warnings_(warnings), limits_(limits) {}
 
   /// The slot for a material's texture reference (a glTF textureInfo: texture index, texCoord set, and
   /// whether it carries KHR_texture_transform, which is ignored with a warning). `what` names the user in
@@ -37,8 +39,9 @@ class TextureTable {
 
   /// Decodes each requested image once and returns one texture per (image, encoding) pair: colour textures
   /// converted from sRGB to linear in RGB (alpha is linear already), data textures as stored. Images that
-  /// cannot be read get a warning; the slots in `materials` that used them become -1 and the others are
-  /// renumbered to the returned textures.
+  /// cannot be read, or whose declared size is over the TextureLimits (checked from the header before
+  /// decoding, images in file order), get a warning; the slots in `materials` that used them become -1 and the
+  /// others are renumbered to the returned textures.
   std::vector<ImageRGBA> decode(std::vector<Material>& materials);
 
  private:
@@ -51,10 +54,14 @@ class TextureTable {
   /// are none.
   bool image_bytes(size_t image, const unsigned char*& data, size_t& size, std::string& name, std::string& problem);
   void warn(const std::string& what, const std::string& problem) const;
+  /// Why an image of this header, decoded into `copies` textures, does not fit the limits; empty when it does.
+  std::string over_limits(const ImageHeader& header, size_t copies) const;
 
   const tinygltf::Model& model_;
   const std::string& source_;
   std::vector<std::string>& warnings_;
+  TextureLimits limits_;
+  uint64_t decoded_bytes_ = 0;  ///< of the textures decoded so far
   std::vector<Request> requests_;                    ///< indexed by provisional texture index
   std::map<std::pair<size_t, TexelEncoding>, int> by_image_;  ///< (image, encoding) -> provisional index
 };

@@ -52,6 +52,8 @@ ServiceConfig checked(ServiceConfig config) {
   if (l.max_queued_jobs < 1) bad("max_queued_jobs must be at least 1");
   if (l.max_scenes < 0) bad("max_scenes must not be negative");
   if (l.max_upload_bytes < 1 || l.max_body_bytes < 1) bad("max_upload_bytes and max_body_bytes must be positive");
+  if (l.max_upload_files < 1) bad("max_upload_files must be at least 1");
+  if (l.max_texture_pixels < 1) bad("max_texture_pixels must be at least 1");
   if (config.threads_per_job == 0) config.threads_per_job = std::max(1, hardware_threads() / config.workers);
   return config;
 }
@@ -156,9 +158,9 @@ const ServiceConfig& Backend::config() const { return state_->config; }
 
 // Scenes ------------------------------------------------------------------------------------------------------
 
-UploadResult Backend::upload_scene(std::vector<UploadedFile> files) {
+UploadResult Backend::upload_scene(std::vector<UploadedFile> files, const std::string& name) {
   if (state_->stopping) throw ApiError(ErrorCode::unavailable, "the server is shutting down");
-  UploadResult result = state_->scenes.upload(files);
+  UploadResult result = state_->scenes.upload(std::move(files), name);
   state_->metrics.count_scene_upload(result.created);
   return result;
 }

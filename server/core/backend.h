@@ -20,7 +20,8 @@
 
 namespace dacrt::server {
 
-/// One file of a scene upload: a plain file name (no folders) and its bytes.
+/// One file of a scene upload: its path inside the upload (upload_path.h: "scene.gltf", "textures/a.png") and
+/// its bytes.
 struct UploadedFile {
   std::string name;
   std::string bytes;
@@ -64,11 +65,14 @@ class Backend {
 
   // Scenes ------------------------------------------------------------------------------------------------------
 
-  /// Checks the file set (one .glb, or one .gltf plus the files it names; names without folders; every URI
-  /// inside a data: URI or one of the uploaded names), loads it with the renderer's loader (its message in a
-  /// 400 when it fails), and stores it content-addressed: the id is the SHA-256 of the bytes (the .gltf's, then
-  /// its buffers' and images' in the file's order, as dacrt-render's dacrt/sceneHash). Throws ApiError.
-  UploadResult upload_scene(std::vector<UploadedFile> files);
+  /// Checks the file set (one .glb, or one .gltf plus the files it names, or one archive holding them:
+  /// scene_archive.h; relative paths into sub-folders; every URI a data: URI or a path below the scene file's
+  /// folder, a buffer one of the uploaded files), loads it with the renderer's loader (its message in a 400
+  /// when it fails; a missing texture is a warning), and stores it content-addressed: the id is the SHA-256 of
+  /// the bytes (the .gltf's, then its buffers' and images' in the file's order, as dacrt-render's
+  /// dacrt/sceneHash). `name`: the client's name for the scene (scene_name.h; empty: derived from the files).
+  /// Throws ApiError.
+  UploadResult upload_scene(std::vector<UploadedFile> files, const std::string& name = {});
   v1::Scene get_scene(const std::string& id) const;       ///< ApiError(not_found)
   std::vector<v1::Scene> list_scenes() const;              ///< built-in first, then uploads by time
   /// ApiError(not_found); ApiError(conflict) for a built-in scene or one that a queued or running job uses.

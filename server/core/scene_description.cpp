@@ -38,6 +38,7 @@ v1::Scene describe_scene(const RenderScene& scene, const SceneIdentity& identity
   out.set_size_bytes(identity.size_bytes);
   for (const std::string& warning : scene.warnings) out.add_warnings(warning);
   out.set_created_at(identity.created_at);
+  out.set_file(identity.file);
   return out;
 }
 

@@ -12,7 +12,8 @@ namespace dacrt::server {
 
 struct SceneIdentity {
   std::string id;
-  std::string name;  ///< the uploaded scene file's name, or the built-in scene's name
+  std::string name;  ///< the scene's name (scene_name.h), or the built-in scene's name
+  std::string file;  ///< the scene file's path inside the upload; empty for built-in scenes
   bool builtin = false;
   uint64_t size_bytes = 0;
   std::string created_at;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <new>
+#include <set>
 
 #include "cli/scene_hash.h"
 #include "scene/builtin_scenes.h"
@@ -13,8 +14,11 @@
 #include "server/core/message_text.h"
 #include "server/core/proto_json.h"
 #include "server/core/rfc3339_time.h"
+#include "server/core/scene_archive.h"
 #include "server/core/scene_description.h"
+#include "server/core/scene_name.h"
 #include "server/core/scene_upload_check.h"
+#include "server/core/upload_path.h"
 
 namespace dacrt::server {
 namespace {
@@ -72,6 +76,17 @@ std::string strip_hash_prefix(const std::string& hash) {
   return hash.starts_with(prefix) ? hash.substr(prefix.size()) : hash;
 }
 
+/// One warning for the archive's files that were not stored, naming the first few.
+std::string left_out_warning(const std::string& archive_name, const std::vector<std::string>& left_out) {
+  constexpr size_t kNamed = 5;
+  std::string names;
+  for (size_t i = 0; i < left_out.size() && i < kNamed; ++i) names += (i == 0 ? "" : ", ") + left_out[i];
+  if (left_out.size() > kNamed) names += " and " + std::to_string(left_out.size() - kNamed) + " more";
+  return as_valid_utf8(archive_name + ": " + std::to_string(left_out.size()) +
+                       (left_out.size() == 1 ? " file is" : " files are") +
+                       " not named by the scene and were not stored: " + names);
+}
+
 uint64_t total_bytes(const std::vector<UploadedFile>& files) {
   uint64_t total = 0;
   for (const UploadedFile& f : files) total += f.bytes.size();
@@ -88,7 +103,7 @@ SceneStore::SceneStore(std::filesystem::path scenes_folder, std::filesystem::pat
       limits_(limits) {
   RenderScene cornell = make_cornell_box();
   cornell_hash_ = cli::scene_hash(kBuiltinSceneId, cornell);
-  SceneIdentity identity{kBuiltinSceneId, kBuiltinSceneId, true, 0, rfc3339_now()};
+  SceneIdentity identity{kBuiltinSceneId, kBuiltinSceneId, "", true, 0, rfc3339_now()};
   scenes_[kBuiltinSceneId] = Stored{describe_scene(cornell, identity), {}};
   cornell_ = std::make_shared<const RenderScene>(std::move(cornell));
   read_stored_scenes();
@@ -115,42 +130,100 @@ void SceneStore::read_stored_scenes() {
   }
 }
 
-UploadResult SceneStore::upload(const std::vector<UploadedFile>& files) {
-  const uint64_t bytes = total_bytes(files);
-  if (bytes > limits_.max_upload_bytes) {
-    throw ApiError(ErrorCode::payload_too_large, "the upload is " + std::to_string(bytes) +
+TextureLimits SceneStore::texture_limits() const {
+  return TextureLimits{limits_.max_texture_pixels, limits_.max_texture_bytes};
+}
+
+UploadResult SceneStore::upload(std::vector<UploadedFile> files, const std::string& client_name) {
+  if (!client_name.empty()) {
+    if (const std::string problem = scene_name_problem(client_name); !problem.empty()) {
+      throw ApiError(ErrorCode::invalid_argument, "name: " + quoted_for_message(client_name) + " " + problem, "name");
+    }
+  }
+  const uint64_t sent = total_bytes(files);
+  if (sent > limits_.max_upload_bytes) {
+    throw ApiError(ErrorCode::payload_too_large, "the upload is " + std::to_string(sent) +
                                                      " bytes; this server takes at most " +
                                                      std::to_string(limits_.max_upload_bytes));
   }
+  if (files.size() > limits_.max_upload_files) {
+    throw ApiError(ErrorCode::payload_too_large, "the upload has " + std::to_string(files.size()) +
+                                                     " files; this server takes at most " +
+                                                     std::to_string(limits_.max_upload_files) +
+                                                     " (--max-upload-files)");
+  }
+  // An archive is unpacked into the files it holds, which are then checked like files sent one by one, except
+  // that its files the scene does not name (a license, a preview) are left out instead of refused.
+  std::string archive_name;
+  std::vector<std::string> left_out;
   for (const UploadedFile& file : files) {
-    if (file.name == kSceneRecord) {
+    if (!is_scene_archive_name(file.name)) continue;
+    if (files.size() > 1) {
       throw ApiError(ErrorCode::invalid_argument,
-                     std::string(kSceneRecord) + ": this name is reserved for the server's record of the scene",
+                     file.name + ": an archive must be the only file of its upload (send it alone, or send its "
+                                 "files unpacked)",
+                     file.name);
+    }
+    if (const std::string problem = upload_path_problem(file.name); !problem.empty()) {
+      throw ApiError(ErrorCode::invalid_argument, "the file name " + quoted_for_message(file.name) + " " + problem,
                      file.name);
     }
   }
-  const UploadPlan plan = check_upload(files);
-  const UploadedFile& scene_file = files[plan.scene_file];
+  if (files.size() == 1 && is_scene_archive_name(files.front().name)) {
+    archive_name = files.front().name;
+    UnpackedArchive unpacked =
+        unpack_scene_archive(files.front(), ArchiveLimits{limits_.max_upload_bytes, limits_.max_upload_files});
+    if (unpacked.files.empty()) {
+      throw ApiError(ErrorCode::invalid_argument, archive_name + ": the archive holds no files", "scene");
+    }
+    files = std::move(unpacked.files);
+    left_out = std::move(unpacked.left_out);
+  }
+  const auto refuse_reserved = [&] {
+    for (const UploadedFile& file : files) {
+      if (file.name == kSceneRecord) {
+        throw ApiError(ErrorCode::invalid_argument,
+                       std::string(kSceneRecord) + ": this name is reserved for the server's record of the scene",
+                       file.name);
+      }
+    }
+  };
+  if (archive_name.empty()) refuse_reserved();
+  const UploadPlan plan = check_upload(files, archive_name.empty() ? UnusedFiles::refuse : UnusedFiles::leave_out);
+  const std::string scene_path = files[plan.scene_file].name;
+  if (!plan.unused.empty()) {
+    const std::set<std::string> unused(plan.unused.begin(), plan.unused.end());
+    std::erase_if(files, [&](const UploadedFile& file) { return unused.contains(file.name); });
+    left_out.insert(left_out.begin(), plan.unused.begin(), plan.unused.end());  // the telling ones first
+  }
+  refuse_reserved();
+  const uint64_t bytes = total_bytes(files);
 
   StagingFolder staging(uploads_folder_);
-  for (const UploadedFile& file : files) write_plain_file(staging.path() / file.name, file.bytes);
-  const std::filesystem::path scene_path = staging.path() / scene_file.name;
+  for (const UploadedFile& file : files) {
+    const std::filesystem::path path = staging.path() / file.name;
+    if (file.name.find('/') != std::string::npos) std::filesystem::create_directories(path.parent_path());
+    write_plain_file(path, file.bytes);
+  }
+  const std::filesystem::path scene_file = staging.path() / scene_path;
   RenderScene scene;
   try {
-    scene = load_render_scene(scene_path.string());
+    scene = load_render_scene(scene_file.string(), texture_limits());
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    throw ApiError(ErrorCode::invalid_argument, without_folder(e.what(), staging.path()), scene_file.name);
+    throw ApiError(ErrorCode::invalid_argument, without_folder(e.what(), staging.path()), scene_path);
   }
   if (!plan.json_readable) {
     // The loader read what the URI check could not: refuse rather than trust URIs nobody checked.
-    throw ApiError(ErrorCode::invalid_argument, scene_file.name + ": the glTF JSON could not be read to check its URIs",
-                   scene_file.name);
+    throw ApiError(ErrorCode::invalid_argument, scene_path + ": the glTF JSON could not be read to check its URIs",
+                   scene_path);
   }
   for (std::string& warning : scene.warnings) warning = without_folder(warning, staging.path());
-  scene.source = scene_file.name;  // what the EXR's dacrt/scene says: the client's name, not a server path
-  const std::string id = strip_hash_prefix(cli::scene_hash(scene_path.string(), scene));
+  if (!left_out.empty()) scene.warnings.push_back(left_out_warning(archive_name, left_out));
+  scene.source = scene_path;  // what the EXR's dacrt/scene says: the client's path, not a server path
+  const std::string id = strip_hash_prefix(cli::scene_hash(scene_file.string(), scene));
+  const std::string name = client_name.empty() ? default_scene_name(archive_name, scene_path) : client_name;
 
   std::lock_guard lock(mutex_);
   if (const auto found = scenes_.find(id); found != scenes_.end()) return {found->second.scene, false};
@@ -159,9 +232,16 @@ UploadResult SceneStore::upload(const std::vector<UploadedFile>& files) {
                                             " uploaded scenes, its limit; delete some first");
   }
   const v1::Scene description =
-      describe_scene(scene, SceneIdentity{id, scene_file.name, false, bytes, rfc3339_now()});
+      describe_scene(scene, SceneIdentity{id, name, scene_path, false, bytes, rfc3339_now()});
   write_file_durably(staging.path() / kSceneRecord, record_json(description));
-  for (const UploadedFile& file : files) sync_file(staging.path() / file.name);
+  std::set<std::filesystem::path> folders;
+  for (const UploadedFile& file : files) {
+    sync_file(staging.path() / file.name);
+    for (std::string folder = upload_path_folder(file.name); !folder.empty(); folder = upload_path_folder(folder)) {
+      folders.insert(staging.path() / folder);
+    }
+  }
+  for (const std::filesystem::path& folder : folders) sync_directory(folder);
   const std::filesystem::path folder = scenes_folder_ / id;
   std::error_code error;
   if (std::filesystem::exists(folder, error)) {
@@ -252,8 +332,8 @@ void SceneStore::remember(const std::string& id, std::shared_ptr<const RenderSce
 }
 
 SceneForJob SceneStore::load(const std::string& id) {
-  std::filesystem::path path;
-  std::string name;
+  std::filesystem::path path, found_folder;
+  std::string file;  // the scene file's path inside the upload
   {
     std::lock_guard lock(mutex_);
     const auto found = scenes_.find(id);
@@ -262,12 +342,15 @@ SceneForJob SceneStore::load(const std::string& id) {
     }
     const std::string hash = found->second.scene.builtin() ? cornell_hash_ : "sha256:" + id;
     if (std::shared_ptr<const RenderScene> scene = cached(id)) return {scene, hash, true};
-    name = found->second.scene.name();
-    path = found->second.folder / name;
+    // Records written before scenes had names of their own kept the scene file's name in `name`.
+    const v1::Scene& stored = found->second.scene;
+    file = stored.file().empty() ? stored.name() : stored.file();
+    path = found->second.folder / file;
+    found_folder = found->second.folder;
   }
-  RenderScene scene = load_render_scene(path.string());
-  scene.source = name;
-  for (std::string& warning : scene.warnings) warning = without_folder(warning, path.parent_path());
+  RenderScene scene = load_render_scene(path.string(), texture_limits());
+  scene.source = file;
+  for (std::string& warning : scene.warnings) warning = without_folder(warning, found_folder);
   auto shared = std::make_shared<const RenderScene>(std::move(scene));
   std::lock_guard lock(mutex_);
   if (scenes_.contains(id)) remember(id, shared);

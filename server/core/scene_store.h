@@ -3,7 +3,8 @@
 // <data>/scenes/<id>/ (the uploaded files and scene.json, the v1::Scene record), and an LRU cache of loaded
 // RenderScenes so that jobs on the same scene do not load it again.
 //
-// An upload is staged in <data>/uploads/<random>/, checked (scene_upload_check.h), loaded, hashed, and only then
+// An upload (its files in the sub-folders they were sent with; an archive unpacked, scene_archive.h) is staged
+// in <data>/uploads/<random>/, checked (scene_upload_check.h), loaded, hashed, and only then
 // renamed into scenes/ in one step, so scenes/ never holds half an upload; uploads/ is emptied at start.
 // Thread safety: every member may be called from any thread; loading happens outside the lock.
 
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/gltf_render_scene_loader.h"
 #include "scene/render_scene.h"
 #include "server/core/backend.h"
 #include "server/core/service_config.h"
@@ -37,7 +39,7 @@ class SceneStore {
              ServiceLimits limits);
 
   /// Backend::upload_scene.
-  UploadResult upload(const std::vector<UploadedFile>& files);
+  UploadResult upload(std::vector<UploadedFile> files, const std::string& name);
   std::optional<v1::Scene> find(const std::string& id) const;
   v1::Scene get(const std::string& id) const;  ///< ApiError(not_found)
   std::vector<v1::Scene> list() const;         ///< built-in first, then uploads by time
@@ -56,6 +58,7 @@ class SceneStore {
   };
 
   void read_stored_scenes();
+  TextureLimits texture_limits() const;
   std::shared_ptr<const RenderScene> cached(const std::string& id);  // with mutex_ held
   void remember(const std::string& id, std::shared_ptr<const RenderScene> scene);  // with mutex_ held
 

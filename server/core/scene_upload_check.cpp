@@ -9,6 +9,7 @@
 
 #include "server/core/api_error.h"
 #include "server/core/message_text.h"
+#include "server/core/upload_path.h"
 
 namespace dacrt::server {
 namespace {
@@ -99,20 +100,27 @@ bool is_supported_data_uri(const std::string& uri) {
   return false;
 }
 
-UploadPlan check_upload(const std::vector<UploadedFile>& files) {
+UploadPlan check_upload(const std::vector<UploadedFile>& files, UnusedFiles unused) {
   if (files.empty()) refuse("scene", "the upload has no files (expected one .glb, or one .gltf and its files)");
   UploadPlan plan;
   std::set<std::string> names;
   std::vector<size_t> scene_files;
   for (size_t i = 0; i < files.size(); ++i) {
     const std::string& name = files[i].name;
-    if (!is_plain_file_name(name)) {
-      refuse(name, "the file name " + quoted_for_message(name) +
-                       " is not a plain file name (1 to 255 bytes of UTF-8, no folders, no control characters, "
-                       "not starting with '.')");
+    if (const std::string problem = upload_path_problem(name); !problem.empty()) {
+      refuse(name, "the file name " + quoted_for_message(name) + " " + problem);
     }
     if (!names.insert(name).second) refuse(name, name + ": the upload contains this file twice");
     if (is_scene_file_name(name)) scene_files.push_back(i);
+  }
+  // "a" and "a/b.png" cannot both be written: one name would have to be a file and a folder.
+  for (const std::string& name : names) {
+    for (std::string folder = upload_path_folder(name); !folder.empty(); folder = upload_path_folder(folder)) {
+      if (names.contains(folder)) {
+        refuse(name, name + ": needs a folder named " + quoted_for_message(folder) +
+                         ", but the upload also has a file of that name");
+      }
+    }
   }
   if (scene_files.empty()) {
     refuse("scene", "the upload has no scene file (a name ending in .glb or .gltf)");
@@ -124,6 +132,7 @@ UploadPlan check_upload(const std::vector<UploadedFile>& files) {
   }
   plan.scene_file = scene_files.front();
   const UploadedFile& scene = files[plan.scene_file];
+  const std::string scene_folder = upload_path_folder(scene.name);
   const nlohmann::json doc = scene_json(scene);
   if (!doc.is_object()) {
     plan.json_readable = false;
@@ -131,6 +140,7 @@ UploadPlan check_upload(const std::vector<UploadedFile>& files) {
   }
   std::set<std::string> used;
   for (const char* key : {"buffers", "images"}) {
+    const bool is_buffer = std::strcmp(key, "buffers") == 0;
     const auto list = doc.find(key);
     if (list == doc.end() || !list->is_array()) continue;
     for (size_t i = 0; i < list->size(); ++i) {
@@ -147,20 +157,32 @@ UploadPlan check_upload(const std::vector<UploadedFile>& files) {
         }
         continue;
       }
-      const std::string name = decode_uri(uri, field);
-      if (!names.contains(name) || !is_plain_file_name(name)) {
+      const std::string relative = decode_uri(uri, field);
+      if (const std::string problem = upload_path_problem(relative); !problem.empty()) {
+        refuse(field, scene.name + ": " + field + " " + quoted_for_message(uri) + " " + problem +
+                          " (a URI must be a data: URI or the relative path of a file sent with the scene, below "
+                          "its folder)");
+      }
+      const std::string name = join_upload_path(scene_folder, relative);
+      if (!names.contains(name)) {
+        // A missing texture is the loader's warning; a scene without its geometry cannot be rendered.
+        if (!is_buffer) continue;
         refuse(field, scene.name + ": " + field + " " + quoted_for_message(uri) +
-                          " is not one of the uploaded files (a URI must be a data: URI or the plain name of a file " +
-                          "sent with the scene, without folders)");
+                          " is not one of the uploaded files (a buffer must be sent with the scene" +
+                          (scene_folder.empty() ? "" : ", relative to its folder " + quoted_for_message(scene_folder)) +
+                          ")");
       }
       if (name != scene.name && used.insert(name).second) plan.referenced.push_back(name);
     }
   }
   for (const UploadedFile& file : files) {
-    if (&file != &scene && !used.contains(file.name)) {
-      refuse("scene", file.name + ": uploaded with " + scene.name + " but not named by it (every file sent must be " +
-                          "one of its buffers or images)");
+    if (&file == &scene || used.contains(file.name)) continue;
+    if (unused == UnusedFiles::leave_out) {
+      plan.unused.push_back(file.name);
+      continue;
     }
+    refuse("scene", file.name + ": uploaded with " + scene.name + " but not named by it (every file sent must be " +
+                        "one of its buffers or images)");
   }
   return plan;
 }

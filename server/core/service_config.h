@@ -9,7 +9,14 @@ namespace dacrt::server {
 
 /// Bounds on what one request may ask for. A request over any of them is refused (400, 413 or 429), never cut.
 struct ServiceLimits {
-  uint64_t max_upload_bytes = uint64_t(256) << 20;  ///< one scene upload, all its files together (413)
+  uint64_t max_upload_bytes = uint64_t(256) << 20;  ///< one scene upload, all its files together (413); an
+                                                    ///< archive's files are counted decompressed
+  uint64_t max_upload_files = 10000;  ///< files of one upload, or entries of an archive, folders included (413)
+  /// One texture's width * height (2^26: 8192^2, 1 GiB decoded) and all decoded textures of a scene together:
+  /// a texture over either is ignored with a warning on the Scene, checked from its header before decoding, so
+  /// that no upload can make the server allocate more (decoded pixels are 16 bytes each).
+  int64_t max_texture_pixels = int64_t(1) << 26;
+  uint64_t max_texture_bytes = uint64_t(2) << 30;
   uint64_t max_body_bytes = uint64_t(1) << 20;      ///< any JSON request body (413)
   int max_image_side = 8192;                        ///< width and height, each
   uint64_t max_pixel_samples = uint64_t(1) << 28;   ///< width * height * spp (4096^2 x 16)

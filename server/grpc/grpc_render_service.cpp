@@ -66,7 +66,8 @@ grpc::Status stream_file(const OutputFile& output, grpc::ServerContext& context,
 grpc::Status GrpcRenderService::UploadScene(grpc::ServerContext* context, grpc::ServerReader<v1::SceneChunk>* reader,
                                             v1::Scene* response) {
   return answer_call(backend_, token_, *context, [&] {
-    SceneUploadAssembler assembler(backend_.config().limits.max_upload_bytes);
+    SceneUploadAssembler assembler(backend_.config().limits.max_upload_bytes,
+                                   backend_.config().limits.max_upload_files);
     v1::SceneChunk chunk;
     while (reader->Read(&chunk)) assembler.add(chunk);  // throws, ending the call, once over the limit
     // Read() also ends when the call dies mid-stream (the client cancelled, or sent a message over the receive
@@ -74,7 +75,8 @@ grpc::Status GrpcRenderService::UploadScene(grpc::ServerContext* context, grpc::
     // upload can still get through here; it is then stored only if the files that did arrive form a complete
     // scene on their own, under their own content hash, which a retry of the whole upload leaves as it is.
     if (context->IsCancelled()) return client_gone();
-    *response = backend_.upload_scene(assembler.take_files()).scene;
+    const std::string name = assembler.scene_name();
+    *response = backend_.upload_scene(assembler.take_files(), name).scene;
     return grpc::Status::OK;
   });
 }

@@ -313,6 +313,21 @@ TEST(ImageErrors, DeclaredSizesOverTheLimitAreRefusedBeforeAnyPixelIsAllocated) 
   EXPECT_EQ(message.find("declared size"), std::string::npos) << message;
 }
 
+TEST(ImageHeader, TheDeclaredSizeIsReadWithoutTheReadersLimits) {
+  const std::vector<uint8_t> small = encode_png(3, 2, PngColour::rgb, 8, std::vector<uint16_t>(18, 100));
+  const ImageHeader header = read_image_header_from_memory(small.data(), small.size(), "small.png");
+  EXPECT_EQ(header.width, 3);
+  EXPECT_EQ(header.height, 2);
+  EXPECT_EQ(header.channels, 3);
+  // Over the readers' limits, the header still says what the file claims: a caller applies its own limit.
+  const std::vector<uint8_t> huge = image_testing::with_declared_size(small, 100000, 100000);
+  EXPECT_EQ(read_image_header_from_memory(huge.data(), huge.size(), "huge.png").pixels(), int64_t(10000000000));
+  const std::string garbage = "not an image at all";
+  const std::string message =
+      image_error_message([&] { read_image_header_from_memory(garbage.data(), garbage.size(), "junk.png"); });
+  EXPECT_NE(message.find("junk.png"), std::string::npos) << message;
+}
+
 TEST(ImageErrors, FailedWritesNameThePathAndLeaveNoTemporaryFile) {
   TempDir dir;
   const ImageRGBA image(2, 2);

@@ -4,6 +4,7 @@
 #include "scene/gltf_render_scene_loader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -221,6 +222,45 @@ TEST(RenderSceneLoader, ATextureDeclaringAHugeSizeIsAWarningNotAnAllocation) {
   ASSERT_EQ(s.warnings.size(), 1u) << all_warnings(s);
   EXPECT_TRUE(any_warning_contains(s, "image 0")) << all_warnings(s);
   EXPECT_TRUE(any_warning_contains(s, "declared size 100000x100000")) << all_warnings(s);
+}
+
+TEST(RenderSceneLoader, TexturesOverTheCallersLimitsAreWarningsCheckedFromTheHeader) {
+  TempDir dir;
+  GltfWriter w = triangle_with_material(json::object());
+  // Declares 4096 x 4096 (over the 2^20-pixel cap, far under the readers' 2^28) with 2 x 1 pixels of data.
+  const int huge = add_embedded_png(w, image_testing::with_declared_size(make_png(2, 1, kTexels), 4096, 4096));
+  const int first = add_embedded_png(w, make_png(2, 1, kTexels));
+  std::vector<uint8_t> other_texels = kTexels;
+  other_texels[0] = 7;
+  const int second = add_embedded_png(w, make_png(2, 1, other_texels));
+  w.doc["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", huge}}},
+                                                     {"metallicRoughnessTexture", {{"index", first}}}}},
+                           {"normalTexture", {{"index", second}}}};
+  // Each 2 x 1 texture is 32 bytes decoded: the budget takes one.
+  const RenderScene s = load_render_scene(w.write_embedded(dir, "limits.gltf"), TextureLimits{int64_t(1) << 20, 40});
+  ASSERT_EQ(s.textures.size(), 1u) << all_warnings(s);
+  EXPECT_EQ(s.materials.at(0).base_color_texture.texture, -1);
+  EXPECT_EQ(s.materials.at(0).metallic_roughness_texture.texture, 0);
+  EXPECT_EQ(s.materials.at(0).normal_texture.texture, -1);
+  EXPECT_TRUE(any_warning_contains(s, "declared size 4096x4096 is over the limit of 1048576 pixels per texture"))
+      << all_warnings(s);
+  EXPECT_TRUE(any_warning_contains(s, "decoded-texture budget")) << all_warnings(s);
+  EXPECT_EQ(s.warnings.size(), 2u) << all_warnings(s);
+}
+
+TEST(RenderSceneLoader, ExternalFilesAreReadBesideTheGltfOnlyNotFromTheWorkingFolder) {
+  // tinygltf also looks in the process's working folder; the glTF specification resolves URIs against the file.
+  const std::string probe = "dacrt-loader-probe-" + std::to_string(::getpid()) + ".png";
+  const std::vector<uint8_t> png = make_png(2, 1, kTexels);
+  std::ofstream(probe, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  TempDir dir;
+  GltfWriter w = triangle_with_material(json::object());
+  const int texture = add_uri_image(w, probe);
+  w.doc["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", texture}}}}}};
+  const RenderScene s = load_render_scene(w.write_external(dir, "beside.gltf", "beside.bin"));
+  std::filesystem::remove(probe);
+  EXPECT_EQ(s.textures.size(), 0u);
+  EXPECT_TRUE(any_warning_contains(s, probe)) << all_warnings(s);
 }
 
 TEST(RenderSceneLoader, WarnsAboutExtensionsItIgnores) {

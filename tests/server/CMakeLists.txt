@@ -3,11 +3,12 @@
 file(GLOB_RECURSE DACRT_SERVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(dacrt_server_tests ${DACRT_SERVER_TEST_SOURCES}
   support/server_process.cpp
+  support/test_archive.cpp
   support/test_gltf.cpp
 )
 target_include_directories(dacrt_server_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(dacrt_server_tests PRIVATE dacrt::service_http dacrt::service_grpc
-  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  nlohmann_json::nlohmann_json LibArchive::LibArchive GTest::gtest GTest::gtest_main)
 add_dependencies(dacrt_server_tests dacrt-server dacrt-render)
 target_compile_definitions(dacrt_server_tests PRIVATE
   DACRT_SERVER_EXE="$<TARGET_FILE:dacrt-server>"

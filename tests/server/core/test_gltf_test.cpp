@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
+#include "image/image_io.h"
 #include "scene/gltf_render_scene_loader.h"
 #include "tests/server/support/server_process.h"
 #include "tests/server/support/test_gltf.h"
@@ -48,6 +50,26 @@ TEST(TestGltf, GltfWithExternalBufferLoads) {
   std::string again;
   EXPECT_EQ(make_test_gltf("test.bin", &again), make_test_gltf("test.bin", &bin));
   EXPECT_EQ(again, bin);
+}
+
+TEST(TestGltf, ExporterFolderLoadsWithItsTextures) {
+  TemporaryFolder folder;
+  std::filesystem::create_directories(folder.path() + "/textures");
+  const std::vector<FolderFile> files = make_exporter_folder({"textures/a.png", "textures/b.png"});
+  ASSERT_EQ(files.size(), 4u);
+  for (const auto& [path, bytes] : files) write(folder.path() + "/" + path, bytes);
+  const RenderScene scene = load_render_scene(folder.path() + "/scene.gltf");
+  EXPECT_EQ(scene.mesh.triangle_count(), 14u);
+  EXPECT_EQ(scene.textures.size(), 2u);
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+  EXPECT_EQ(make_exporter_folder({"textures/a.png"}, {"textures/a.png"}).size(), 2u);  // the missing one left out
+}
+
+TEST(TestGltf, PngDeclaringAnotherSizeHasThatHeader) {
+  const std::string png = png_declaring(make_test_png(4, 4), 12000, 9000);
+  const ImageHeader header = read_image_header_from_memory(png.data(), png.size(), "declared.png");
+  EXPECT_EQ(header.width, 12000);
+  EXPECT_EQ(header.height, 9000);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "cli/sha256.h"
 #include "tests/server/grpc/grpc_test_client.h"
+#include "tests/server/support/test_archive.h"
 #include "tests/server/support/test_gltf.h"
 
 namespace dacrt::server::testing::grpc_client {
@@ -124,6 +125,44 @@ TEST_F(GrpcScenes, DeletedSceneIsGoneAndBuiltInOneCannotBeDeleted) {
   EXPECT_EQ(stub().DeleteScene(call_context().get(), request, &deleted).error_code(),
             grpc::StatusCode::ALREADY_EXISTS);  // conflict: built in
   EXPECT_TRUE(lists_scene(stub(), "cornell"));
+}
+
+TEST_F(GrpcScenes, ExporterFolderUploadsWithItsFoldersOrAsOneArchive) {
+  std::vector<SceneFile> files;
+  std::vector<ArchiveEntry> entries;
+  for (const auto& [path, bytes] : make_exporter_folder({"textures/base.png", "textures/normal.png"},
+                                                        {"textures/normal.png"})) {
+    files.push_back({"Lantern/" + path, bytes});
+    entries.push_back({"Lantern/" + path, bytes});
+  }
+  v1::Scene scene;
+  const grpc::Status status = upload_scene(stub(), *call_context(), files, 1 << 10, &scene);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(scene.name(), "Lantern");
+  EXPECT_EQ(scene.file(), "Lantern/scene.gltf");
+  EXPECT_EQ(scene.textures(), 1u);  // the missing one is a warning
+  EXPECT_TRUE(std::any_of(scene.warnings().begin(), scene.warnings().end(),
+                          [](const std::string& w) { return w.find("textures/normal.png") != std::string::npos; }));
+
+  // The same folder zipped: the same scene (its files decide the id), already stored.
+  v1::Scene zipped;
+  ASSERT_TRUE(upload_scene(stub(), *call_context(), {{"lantern.zip", make_archive(ArchiveFormat::zip, entries)}}, 1 << 10,
+                           &zipped)
+                  .ok());
+  EXPECT_EQ(zipped.id(), scene.id());
+
+  // A name in the first chunk; a hostile archive is refused naming the entry.
+  std::vector<SceneFile> other;
+  for (const auto& [path, bytes] : make_exporter_folder({"textures/other.png"})) other.push_back({path, bytes});
+  v1::Scene named;
+  ASSERT_TRUE(upload_scene(stub(), *call_context(), other, 1 << 10, &named, "Boxes").ok());
+  EXPECT_EQ(named.name(), "Boxes");
+  entries.push_back({"../escape.bin", "x"});
+  v1::Scene refused;
+  const grpc::Status escape = upload_scene(stub(), *call_context(),
+                                           {{"evil.zip", make_archive(ArchiveFormat::zip, entries)}}, 1 << 20, &refused);
+  EXPECT_EQ(escape.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(escape.error_message().find("'../escape.bin'"), std::string::npos) << escape.error_message();
 }
 
 }  // namespace

@@ -50,14 +50,18 @@ struct SceneFile {
   std::string bytes;
 };
 
-/// UploadScene with each file cut into chunks of at most chunk_bytes (its first chunk carries the name).
+/// UploadScene with each file cut into chunks of at most chunk_bytes (its first chunk carries the name); the
+/// very first chunk carries `scene_name` when there is one.
 inline grpc::Status upload_scene(Stub& stub, grpc::ClientContext& context, const std::vector<SceneFile>& files,
-                                 size_t chunk_bytes, v1::Scene* scene) {
+                                 size_t chunk_bytes, v1::Scene* scene, const std::string& scene_name = {}) {
   auto writer = stub.UploadScene(&context, scene);
+  bool first = true;
   for (const SceneFile& file : files) {
     size_t offset = 0;
     do {
       v1::SceneChunk chunk;
+      if (first) chunk.set_name(scene_name);
+      first = false;
       if (offset == 0) chunk.set_file_name(file.name);
       chunk.set_data(file.bytes.substr(offset, chunk_bytes));
       offset += chunk_bytes;

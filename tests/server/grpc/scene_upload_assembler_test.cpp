@@ -62,5 +62,29 @@ TEST(SceneUploadAssembler, FileNamesCountTowardTheLimit) {
   EXPECT_EQ(error_of(assembler, chunk("long-name.glb", "")), ErrorCode::payload_too_large);
 }
 
+TEST(SceneUploadAssembler, TheFirstChunkNamesTheSceneAndFoldersStayInFileNames) {
+  SceneUploadAssembler assembler(1000);
+  v1::SceneChunk first = chunk("Helmet/scene.gltf", "{}");
+  first.set_name("Damaged helmet");
+  assembler.add(first);
+  assembler.add(chunk("Helmet/textures/a.png", "png"));
+  EXPECT_EQ(assembler.scene_name(), "Damaged helmet");
+  v1::SceneChunk late = chunk("", "x");
+  late.set_name("Other");
+  std::string field;
+  EXPECT_EQ(error_of(assembler, late, &field), ErrorCode::invalid_argument);
+  EXPECT_EQ(field, "name");
+  const std::vector<UploadedFile> files = assembler.take_files();
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[1].name, "Helmet/textures/a.png");
+}
+
+TEST(SceneUploadAssembler, FilesPastTheFileLimitAreRefused) {
+  SceneUploadAssembler assembler(1000, 2);
+  assembler.add(chunk("a", ""));
+  assembler.add(chunk("b", ""));
+  EXPECT_EQ(error_of(assembler, chunk("c", "")), ErrorCode::payload_too_large);
+}
+
 }  // namespace
 }  // namespace dacrt::server

@@ -272,8 +272,9 @@ void add_broken_scenes(std::vector<BadRequest>& cases) {
   untyped.code = "unsupported_media_type";
   cases.push_back(untyped);
 
-  for (const std::string& name : std::vector<std::string>{"..%2Fx.glb", "a/b.glb", "x.txt", "", ".hidden.glb", "x%00.glb", "a%5Cb.glb",
-                                  "%2e%2e%2fx.glb", "x.gltf", "..", "%0d%0aSet-Cookie:x.glb"}) {
+  // ?name= is the scene's name (printable, at most 128 bytes), never a path: "../x.glb" is a valid, if odd, name.
+  for (const std::string& name : std::vector<std::string>{"", "x%00.glb", "%0d%0aSet-Cookie:x.glb", "tab%09.glb",
+                                  "%20leading", std::string(129, 'n')}) {
     BadRequest r = upload("scene named '" + name + "'", glb, "model/gltf-binary", "/v1/scenes?name=" + name);
     r.field = "name";
     cases.push_back(r);
@@ -295,8 +296,8 @@ void add_broken_multipart(std::vector<BadRequest>& cases) {
     r.field = std::move(field);
     cases.push_back(r);
   };
-  for (const std::string& filename : std::vector<std::string>{"../evil.gltf", "a/b.gltf", "..", "/etc/passwd", "c:\\x.gltf", ".gltf",
-                                      "x\x01.gltf", "..\\..\\x.gltf"}) {
+  for (const std::string& filename : std::vector<std::string>{"../evil.gltf", "a/../b.gltf", "..", "/etc/passwd", "c:\\x.gltf", ".gltf",
+                                      "x\x01.gltf", "..\\..\\x.gltf", "C:/x.gltf", "a//b.gltf", "a/.b/c.gltf"}) {
     multipart("multipart file named '" + filename + "'",
               {{"scene", gltf, filename, ""}, {"buffer", bin, "geometry.bin", ""}}, "filename");
   }

@@ -32,7 +32,8 @@ TEST(ServerCommandLine, HelpListsTheOptions) {
   const CommandResult help = run_server_binary("--help");
   EXPECT_EQ(help.exit_status, 0) << help.output;
   for (const char* option : {"--listen", "--grpc-listen", "--data-dir", "--token", "--workers", "--max-upload-mb",
-                             "--max-queued-jobs", "--request-timeout", "DACRT_SERVER_TOKEN"}) {
+                             "--max-upload-files", "--max-texture-pixels", "--max-texture-mb", "--max-queued-jobs",
+                             "--request-timeout", "DACRT_SERVER_TOKEN"}) {
     EXPECT_NE(help.output.find(option), std::string::npos) << option;
   }
 }
@@ -51,6 +52,9 @@ TEST(ServerCommandLine, BadArgumentsAreNamedAndExitWithStatus2) {
       {data + " --listen :8080", "--listen"},
       {data + " --grpc-listen 127.0.0.1:x", "--grpc-listen"},
       {data + " --max-upload-mb 0", "--max-upload-mb"},
+      {data + " --max-upload-files 0", "--max-upload-files"},
+      {data + " --max-texture-pixels 268435457", "--max-texture-pixels"},
+      {data + " --max-texture-mb 0", "--max-texture-mb"},
       {data + " --max-queued-jobs 99999999999", "--max-queued-jobs"},
       {data + " --max-pixel-samples 0", "--max-pixel-samples"},
       {data + " --max-bounces 65", "--max-bounces"},

@@ -1,11 +1,14 @@
 #include "tests/server/support/test_gltf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "tests/image/image_test_support.h"
 
 namespace dacrt::server::testing {
 namespace {
@@ -154,6 +157,43 @@ std::string make_test_gltf(const std::string& bin_name, std::string* bin) {
   Json doc = scene_json(bin);
   doc["buffers"] = {{{"byteLength", bin->size()}, {"uri", bin_name}}};
   return doc.dump(1);
+}
+
+std::string make_test_png(int width, int height) {
+  std::vector<uint16_t> samples;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) samples.insert(samples.end(), {uint16_t(x * 255 / width), uint16_t(y * 255 / height), 128});
+  }
+  const std::vector<uint8_t> png = image_testing::encode_png(width, height, image_testing::PngColour::rgb, 8, samples);
+  return std::string(png.begin(), png.end());
+}
+
+std::string png_declaring(std::string png, uint32_t width, uint32_t height) {
+  const std::vector<uint8_t> rewritten =
+      image_testing::with_declared_size(std::vector<uint8_t>(png.begin(), png.end()), width, height);
+  return std::string(rewritten.begin(), rewritten.end());
+}
+
+std::vector<FolderFile> make_exporter_folder(const std::vector<std::string>& image_uris,
+                                             const std::vector<std::string>& missing) {
+  std::string bin;
+  Json doc = scene_json(&bin);
+  doc["buffers"] = {{{"byteLength", bin.size()}, {"uri", "scene.bin"}}};
+  doc["images"] = Json::array();
+  doc["textures"] = Json::array();
+  for (size_t i = 0; i < image_uris.size(); ++i) {
+    doc["images"].push_back({{"uri", image_uris[i]}});
+    doc["textures"].push_back({{"source", i}});
+  }
+  if (!image_uris.empty()) doc["materials"][1]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  // Further images are the floor's: each material slot names one texture.
+  if (image_uris.size() > 1) doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 1}};
+  if (image_uris.size() > 2) doc["materials"][0]["emissiveTexture"] = {{"index", 2}};
+  std::vector<FolderFile> files = {{"scene.gltf", doc.dump(1)}, {"scene.bin", bin}};
+  for (const std::string& uri : image_uris) {
+    if (std::find(missing.begin(), missing.end(), uri) == missing.end()) files.push_back({uri, make_test_png(8, 8)});
+  }
+  return files;
 }
 
 }  // namespace dacrt::server::testing
