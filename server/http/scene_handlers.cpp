@@ -126,7 +126,13 @@ void handle_upload_scene(HttpContext& context, const httplib::Request& request, 
   const std::string type = media_type(request);
   check_query_parameters(request, {"name"});
   std::optional<std::string> name;
-  if (request.has_param("name")) name = request.get_param_value("name");
+  if (request.has_param("name")) {
+    name = request.get_param_value("name");
+    // Checked before the body is read (the core checks it again), so a bad name costs no upload.
+    if (const std::string problem = scene_name_problem(*name); !problem.empty()) {
+      throw ApiError(ErrorCode::invalid_argument, "name: " + quote_request_text(*name) + " " + problem, "name");
+    }
+  }
   std::vector<UploadedFile> files;
   if (type == "multipart/form-data") {
     MultipartUpload upload =
@@ -151,7 +157,7 @@ void handle_upload_scene(HttpContext& context, const httplib::Request& request, 
                    "multipart/form-data (a .gltf and its files, or one archive), not " +
                        (type.empty() ? std::string("a body without Content-Type") : quote_request_text(type)));
   }
-  if (name && name->empty()) throw ApiError(ErrorCode::invalid_argument, "name: is empty", "name");
+  if (name && name->empty()) throw ApiError(ErrorCode::invalid_argument, "name: the form field is empty", "name");
   const UploadResult result = context.backend.upload_scene(std::move(files), name.value_or(""));
   response.status = result.created ? 201 : 200;
   response.set_header("Location", "/v1/scenes/" + result.scene.id());
