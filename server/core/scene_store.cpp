@@ -76,15 +76,17 @@ std::string strip_hash_prefix(const std::string& hash) {
   return hash.starts_with(prefix) ? hash.substr(prefix.size()) : hash;
 }
 
-/// One warning for the archive's files that were not stored, naming the first few.
-std::string left_out_warning(const std::string& archive_name, const std::vector<std::string>& left_out) {
+/// One warning for the archive's files that were not stored, naming the first few. (Not by the archive's name:
+/// a body upload's is the server's default, which the client never saw.)
+std::string left_out_warning(const std::vector<std::string>& left_out) {
   constexpr size_t kNamed = 5;
   std::string names;
   for (size_t i = 0; i < left_out.size() && i < kNamed; ++i) names += (i == 0 ? "" : ", ") + left_out[i];
   if (left_out.size() > kNamed) names += " and " + std::to_string(left_out.size() - kNamed) + " more";
-  return as_valid_utf8(archive_name + ": " + std::to_string(left_out.size()) +
-                       (left_out.size() == 1 ? " file is" : " files are") +
-                       " not named by the scene and were not stored: " + names);
+  const bool one = left_out.size() == 1;
+  return as_valid_utf8(std::to_string(left_out.size()) + (one ? " file" : " files") + " of the archive " +
+                       (one ? "is" : "are") + " not named by the scene and " + (one ? "was" : "were") +
+                       " not stored: " + names);
 }
 
 uint64_t total_bytes(const std::vector<UploadedFile>& files) {
@@ -220,7 +222,7 @@ UploadResult SceneStore::upload(std::vector<UploadedFile> files, const std::stri
                    scene_path);
   }
   for (std::string& warning : scene.warnings) warning = without_folder(warning, staging.path());
-  if (!left_out.empty()) scene.warnings.push_back(left_out_warning(archive_name, left_out));
+  if (!left_out.empty()) scene.warnings.push_back(left_out_warning(left_out));
   scene.source = scene_path;  // what the EXR's dacrt/scene says: the client's path, not a server path
   const std::string id = strip_hash_prefix(cli::scene_hash(scene_file.string(), scene));
   const std::string name = client_name.empty() ? default_scene_name(archive_name, scene_path) : client_name;

@@ -94,7 +94,9 @@ TEST(BackendSceneLayouts, ZipAndTarGzOfTheFolderGiveTheSameScene) {
   EXPECT_EQ(zipped.scene.name(), "helmet.zip");
   EXPECT_EQ(zipped.scene.file(), "DamagedHelmet/scene.gltf");
   EXPECT_EQ(zipped.scene.textures(), 1u) << all_warnings(zipped.scene);
-  EXPECT_TRUE(has_warning_with(zipped.scene, "DamagedHelmet/license.txt")) << all_warnings(zipped.scene);
+  EXPECT_TRUE(has_warning_with(zipped.scene, "2 files of the archive are not named by the scene and were not "
+                                             "stored: DamagedHelmet/license.txt, __MACOSX/DamagedHelmet/._scene.gltf"))
+      << all_warnings(zipped.scene);
   const std::filesystem::path stored = std::filesystem::path(other.path()) / "scenes" / id;
   EXPECT_TRUE(std::filesystem::exists(stored / "DamagedHelmet" / "textures" / "base.png"));
   EXPECT_FALSE(std::filesystem::exists(stored / "DamagedHelmet" / "license.txt"));
