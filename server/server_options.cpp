@@ -26,6 +26,7 @@ Exit status: 0 after a graceful stop, 2 for bad arguments, 1 for other errors.)"
 struct RawArguments {
   std::string http, grpc;
   uint64_t max_upload_mb = 0;
+  uint64_t max_texture_mb = 0;
 };
 
 /// Declares every option on `app`, bound to `o` and `raw`; the defaults --help shows are the values they hold.
@@ -34,6 +35,7 @@ void add_options(CLI::App& app, ServerOptions& o, RawArguments& raw) {
   raw.http = o.http.to_string();
   raw.grpc = o.grpc.to_string();
   raw.max_upload_mb = limits.max_upload_bytes >> 20;
+  raw.max_texture_mb = limits.max_texture_bytes >> 20;
   command_line::configure_app(app, kUsage, kFooter);
   app.add_flag("-h,--help", o.help, "print this help and exit");
   app.add_flag("--version", o.version, "print the version and exit");
@@ -54,7 +56,16 @@ void add_options(CLI::App& app, ServerOptions& o, RawArguments& raw) {
   add_integer(app, "--threads-per-job", o.config.threads_per_job, 0, 4096, "N",
               "threads of a job that asks for 0; 0 = hardware threads / workers");
   add_integer<uint64_t>(app, "--max-upload-mb", raw.max_upload_mb, 1, 65536, "N",
-                        "largest scene upload in MiB, all files together");
+                        "largest scene upload in MiB, all files together, an archive's decompressed");
+  add_integer<uint64_t>(app, "--max-upload-files", limits.max_upload_files, 1, 1'000'000, "N",
+                        "most files in one upload, or entries in an uploaded archive");
+  // The image readers' own ceiling (engine/image/image_io.h: kMaxImagePixels, 2^28).
+  add_integer<int64_t>(app, "--max-texture-pixels", limits.max_texture_pixels, 1, int64_t(1) << 28, "N",
+                       "largest texture of an uploaded scene, width * height; larger ones are ignored\n"
+                       "with a warning");
+  add_integer<uint64_t>(app, "--max-texture-mb", raw.max_texture_mb, 1, 1 << 20, "N",
+                        "decoded textures of one scene together, in MiB (16 bytes a pixel); textures past\n"
+                        "it are ignored with a warning");
   add_integer(app, "--max-queued-jobs", limits.max_queued_jobs, 1, 1'000'000, "N",
               "queued jobs before submissions get 429");
   // The renderer's own ceiling: 16384^2 pixels x 65536 spp.
@@ -115,6 +126,7 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
   options.http = parse_listen_address("--listen", raw.http);
   options.grpc = parse_listen_address("--grpc-listen", raw.grpc);
   options.config.limits.max_upload_bytes = raw.max_upload_mb << 20;
+  options.config.limits.max_texture_bytes = raw.max_texture_mb << 20;
   if (options.help || options.version) return options;
   if (options.config.data_dir.empty()) throw std::invalid_argument("--data-dir: required (where scenes and jobs live)");
   if (!token_given && environment_token != nullptr && *environment_token != '\0') {

@@ -59,7 +59,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   scene.uvs = std::move(shading.uvs);
   scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
 
-  gltf::TextureTable textures(model, path, scene.warnings);
+  gltf::TextureTable textures(model, path, scene.warnings, options.textures);
   for (size_t m = 0; m < model.materials.size(); ++m) {
     scene.materials.push_back(gltf::read_material(model, m, textures, path, scene.warnings));
   }
