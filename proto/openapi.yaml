@@ -10,7 +10,9 @@ info:
     Upload glTF scenes, submit path-tracing jobs (methods afra, ours, embree), follow their progress and download
     the EXR, a PNG preview and the statistics. The same service is offered over gRPC (dacrt.v1.RenderService).
     Every 4xx and 5xx answer carries the Error body. With --token (or DACRT_SERVER_TOKEN) every route but
-    GET /healthz needs "Authorization: Bearer <token>".
+    GET /healthz needs "Authorization: Bearer <token>". A method a path does not take is 405 with Allow; on
+    /healthz that holds for any method (QUERY, TRACE, ...) with or without a token. No field of any body is
+    nullable: null is refused (400); leave a field out for its default.
 servers:
   - url: http://127.0.0.1:8080
 security:
@@ -111,8 +113,10 @@ paths:
         - name: Idempotency-Key
           in: header
           required: false
-          description: the same key returns the same job (like the clientToken field, whose place it takes)
-          schema: {type: string, maxLength: 128}
+          description: |
+            the same key returns the same job (like the clientToken field, whose place it takes); printable
+            ASCII; when clientToken is given too, both must be equal (400 otherwise)
+          schema: {type: string, minLength: 1, maxLength: 128, pattern: '^[ -~]+$'}
       requestBody:
         required: true
         content:
@@ -143,7 +147,12 @@ paths:
         default: {$ref: '#/components/responses/Error'}
     get:
       operationId: listJobs
-      summary: Jobs, newest first
+      summary: Jobs, newest first, in pages
+      description: |
+        Newest first by (createdAt, id), in pages as Google's AIP-158 has them: a page's nextPageToken, passed
+        as pageToken, continues just after that page's last job, so jobs submitted between two calls never shift
+        the pages (every job that exists throughout is listed exactly once); nextPageToken is empty on the last
+        page. The filters (state, name, label) combine with AND; keep them the same from page to page.
       parameters:
         - name: state
           in: query
@@ -153,14 +162,42 @@ paths:
             type: string
             enum: [JOB_STATE_QUEUED, JOB_STATE_RUNNING, JOB_STATE_CANCELLING, JOB_STATE_SUCCEEDED, JOB_STATE_FAILED,
                    JOB_STATE_CANCELLED, queued, running, cancelling, succeeded, failed, cancelled]
+        - name: name
+          in: query
+          required: false
+          description: only jobs of this name (exactly)
+          schema: {type: string, maxLength: 128, pattern: '^[ -~]*$'}
+        - name: label
+          in: query
+          required: false
+          description: |
+            key=value: only jobs that have this label with this value; repeat it for more labels (all must match;
+            at most 16; keys and values as a job's labels)
+          style: form
+          explode: true
+          schema:
+            type: array
+            maxItems: 16
+            items: {type: string, pattern: '^[a-z][a-z0-9_-]{0,62}=[ -~]{0,63}$'}
+        - name: pageSize
+          in: query
+          required: false
+          description: jobs per page; 0 (the default) is 50
+          schema: {type: integer, minimum: 0, maximum: 1000, default: 0}
+        - name: pageToken
+          in: query
+          required: false
+          description: the nextPageToken of the previous page, as it was given (400 naming pageToken otherwise)
+          schema: {type: string, pattern: '^([0-9a-f]{2})*$', maxLength: 256}
         - name: limit
           in: query
           required: false
-          description: at most this many (0, the default, is all)
-          schema: {type: integer, minimum: 0, maximum: 1000000}
+          deprecated: true
+          description: pageSize's former name (for one release); not together with pageSize
+          schema: {type: integer, minimum: 0, maximum: 1000}
       responses:
         '200':
-          description: the jobs
+          description: one page of the jobs
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ListJobsResponse'}
@@ -184,24 +221,72 @@ paths:
         '404': {$ref: '#/components/responses/NotFound'}
         default: {$ref: '#/components/responses/Error'}
     delete:
-      operationId: cancelJob
-      summary: Cancel a queued or running job
+      operationId: deleteJob
+      summary: Remove a finished job and its files (a queued or running one is cancelled, deprecated)
       description: |
-        Answers at once, without waiting for a render. A queued job is returned CANCELLED. A running job is
-        returned CANCELLING: the request is recorded (on disk, in its history as "cancel requested by the client")
-        and its render is being stopped; poll GET /v1/jobs/{id} or watch /v1/jobs/{id}/events for CANCELLED, which
-        follows once the render has stopped and its partial files are removed (a running job never succeeds after
-        this). A job that is already CANCELLING is returned unchanged. 409 once the job has succeeded, failed or
-        been cancelled.
+        A succeeded, failed or cancelled job is removed with its record and its output files (204); its
+        clientToken may then be used again. A job that is queued, running or cancelling is not removed: for one
+        release it is cancelled instead and answered 200 as POST /v1/jobs/{id}:cancel answers (the behaviour of
+        DELETE before :cancel existed; deprecated, use POST /v1/jobs/{id}:cancel).
       responses:
+        '204': {description: removed}
         '200':
-          description: the job after the request (CANCELLED when it was queued, CANCELLING when it was running)
+          description: (deprecated) the job was not finished, and was cancelled as POST /v1/jobs/{id}:cancel does
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
+        default: {$ref: '#/components/responses/Error'}
+
+  /v1/jobs/{id}:cancel:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      operationId: cancelJob
+      summary: Cancel a queued or running job (no request body)
+      description: |
+        Answers at once, without waiting for a render. A queued job is returned CANCELLED. A running job is
+        returned CANCELLING: the request is recorded (on disk, in its history as "cancel requested by the client")
+        and its render is being stopped; poll GET /v1/jobs/{id} or watch /v1/jobs/{id}/events for CANCELLED, which
+        follows once the render has stopped and its partial files are removed (a running job never succeeds after
+        this). A job that is already CANCELLING is returned unchanged. 409 (conflict) once the job has succeeded,
+        failed or been cancelled.
+      responses:
+        '200':
+          description: the job after the request (CANCELLED when it was queued, CANCELLING when it was running)
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        default: {$ref: '#/components/responses/Error'}
+
+  /v1/jobs/{id}:requeue:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      operationId: requeueJob
+      summary: Queue a failed or cancelled job again (no request body)
+      description: |
+        The job becomes QUEUED again ("requeued by the client" in its history, which is kept; error, timings and
+        statistics cleared; its old output files removed) and runs as a new submission would, at its priority.
+        409 (failed_precondition) for a job that is queued, running, cancelling or succeeded; 404 when its scene
+        was deleted meanwhile; 429 when the queue is full.
+      responses:
+        '200':
+          description: the job, queued
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '429': {$ref: '#/components/responses/TooManyRequests'}
         default: {$ref: '#/components/responses/Error'}
 
   /v1/jobs/{id}/image.exr:
@@ -268,8 +353,10 @@ paths:
       operationId: watchJob
       summary: Server-sent events of the job's changes
       description: |
-        One event now and one after every change of state or progress ("event: job", "id: <version>", "data:
-        <the Job as one line of JSON>"); changes faster than the client reads are merged into the newest. The
+        The stream starts with "retry: 2000" (a client that loses the stream reconnects after 2 s, as the
+        EventSource standard has it), then one event now and one after every change of state or progress ("id:
+        <version>", "event: job", "data: <the Job as one line of JSON>"); changes faster than the client reads
+        are merged into the newest. The
         stream ends after an event with a final state (succeeded, failed, cancelled; not cancelling, which is
         followed by cancelled). An idle stream gets a comment line (": keep-alive") every 15 s. 429 when too many
         streams are open.
@@ -377,7 +464,10 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     Conflict:
-      description: the request conflicts with the stored state (a reused idempotency key, a scene in use, a finished job)
+      description: |
+        the request conflicts with the stored state: code conflict (a reused idempotency key, a scene in use, a
+        cancel of a finished job) or failed_precondition (the job is not in a state the action needs: requeue of
+        a job that is not failed or cancelled)
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -426,7 +516,8 @@ components:
             code:
               type: string
               enum: [invalid_argument, unauthenticated, not_found, method_not_allowed, conflict, not_ready,
-                     payload_too_large, unsupported_media_type, resource_exhausted, unavailable, internal]
+                     failed_precondition, payload_too_large, unsupported_media_type, resource_exhausted,
+                     unavailable, internal]
             message: {type: string, example: 'width: 0 is outside 1..8192'}
             field:
               type: string
@@ -435,15 +526,26 @@ components:
 
     UInt64:
       type: string
-      pattern: '^[0-9]+$'
-      description: a 64-bit unsigned integer (a string on output; a string or a number on input)
+      # 0 .. 18446744073709551615 in decimal, without leading zeros
+      pattern: '^(0|[1-9][0-9]{0,18}|1[0-7][0-9]{18}|18[0-3][0-9]{17}|184[0-3][0-9]{16}|1844[0-5][0-9]{15}|18446[0-6][0-9]{14}|184467[0-3][0-9]{13}|1844674[0-3][0-9]{12}|184467440[0-6][0-9]{10}|1844674407[0-2][0-9]{9}|18446744073[0-6][0-9]{8}|1844674407370[0-8][0-9]{6}|18446744073709[0-4][0-9]{5}|184467440737095[0-4][0-9]{4}|18446744073709550[0-9]{3}|18446744073709551[0-5][0-9]{2}|1844674407370955160[0-9]{1}|1844674407370955161[0-4]|18446744073709551615)$'
+      description: a 64-bit unsigned integer in decimal (a string on output; a string or a number on input)
 
     Vec3:
       type: object
+      additionalProperties: false
+      description: a point or direction; each coordinate finite as a 32-bit float (what the renderer uses)
       properties:
-        x: {type: number, format: double}
-        y: {type: number, format: double}
-        z: {type: number, format: double}
+        x: {type: number, format: double, minimum: -3.4028234663852886e+38, maximum: 3.4028234663852886e+38}
+        y: {type: number, format: double, minimum: -3.4028234663852886e+38, maximum: 3.4028234663852886e+38}
+        z: {type: number, format: double, minimum: -3.4028234663852886e+38, maximum: 3.4028234663852886e+38}
+    Radiance:
+      type: object
+      additionalProperties: false
+      description: linear RGB radiance, each component in [0, 1e6]
+      properties:
+        x: {type: number, format: double, minimum: 0, maximum: 1000000}
+        y: {type: number, format: double, minimum: 0, maximum: 1000000}
+        z: {type: number, format: double, minimum: 0, maximum: 1000000}
     Bounds:
       type: object
       properties:
@@ -478,6 +580,10 @@ components:
 
     CameraPose:
       type: object
+      additionalProperties: false
+      description: |
+        eye and target must differ (the camera looks from eye to target; 400 naming camera.pose.target
+        otherwise), and up must be neither zero nor parallel to target - eye (400 naming camera.pose.up)
       properties:
         eye: {$ref: '#/components/schemas/Vec3'}
         target: {$ref: '#/components/schemas/Vec3'}
@@ -486,14 +592,22 @@ components:
                       maximum: 180}
     Camera:
       type: object
-      description: one of index (a camera of the scene) or pose; unset, the scene's first camera or a framing one
+      additionalProperties: false
+      description: |
+        one of index (a camera of the scene) or pose, never both (400 "camera: give index or pose, not both");
+        neither (an empty object, or no camera at all): the scene's first camera, or a framing of its bounds
       properties:
         index: {type: integer, format: int32, minimum: 0}
         pose: {$ref: '#/components/schemas/CameraPose'}
+      oneOf:
+        - {required: [index]}
+        - {required: [pose]}
+        - {maxProperties: 0}
     Environment:
       type: object
+      additionalProperties: false
       properties:
-        radiance: {$ref: '#/components/schemas/Vec3'}
+        radiance: {$ref: '#/components/schemas/Radiance'}
     RenderJob:
       type: object
       additionalProperties: false
@@ -503,26 +617,47 @@ components:
         width: {type: integer, format: int32, minimum: 1, maximum: 8192, default: 512}
         height: {type: integer, format: int32, minimum: 1, maximum: 8192, default: 512}
         spp: {type: integer, format: int32, minimum: 1, maximum: 65536, default: 16}
-        bounces: {type: integer, format: int32, minimum: 0, maximum: 32, default: 4}
+        bounces: {type: integer, format: int32, minimum: 0, maximum: 32, default: 4,
+                  description: 'left out: 4, or the --max-bounces of the server when that is lower'}
         method: {type: string, enum: [afra, ours, embree], default: ours}
         seed:
           oneOf:
             - {$ref: '#/components/schemas/UInt64'}
-            - {type: integer, minimum: 0}
+            - {type: integer, minimum: 0, maximum: 18446744073709551615}
           default: '1'
         threads: {type: integer, format: int32, minimum: 0, default: 0, description: 0 is the server's threads per job}
         camera: {$ref: '#/components/schemas/Camera'}
         environment: {$ref: '#/components/schemas/Environment'}
         aovs: {type: boolean, default: false}
-        clientToken: {type: string, maxLength: 128}
+        clientToken:
+          type: string
+          maxLength: 128
+          pattern: '^[ -~]*$'
+          description: printable ASCII; equal to the Idempotency-Key header when both are given
+        name: {type: string, maxLength: 128, pattern: '^[ -~]*$', description: what the client calls the job}
+        labels:
+          type: object
+          description: |
+            labels to find jobs by (GET /v1/jobs?label=key=value), as Kubernetes and Google Cloud have them: keys
+            match ^[a-z][a-z0-9_-]{0,62}$ (400 naming labels otherwise)
+          maxProperties: 16
+          additionalProperties: {type: string, maxLength: 63, pattern: '^[ -~]*$'}
+        priority:
+          type: integer
+          format: int32
+          minimum: -100
+          maximum: 100
+          default: 0
+          description: higher runs first; jobs of one priority run in the order they were queued
 
     JobState:
       type: string
       description: |
         QUEUED -> RUNNING -> SUCCEEDED or FAILED. Cancelling makes a QUEUED job CANCELLED at once and a RUNNING one
         CANCELLING, then CANCELLED once its render has stopped. SUCCEEDED, FAILED and CANCELLED are final;
-        CANCELLING is not (its outputs are not ready, as for a running job). A restart queues QUEUED and RUNNING
-        jobs again and makes CANCELLING ones CANCELLED.
+        CANCELLING is not (its outputs are not ready, as for a running job). POST :requeue makes a FAILED or
+        CANCELLED job QUEUED again; DELETE removes a finished one. A restart queues QUEUED and RUNNING jobs again
+        (by priority, then in the order they were queued) and makes CANCELLING ones CANCELLED.
       enum: [JOB_STATE_UNSPECIFIED, JOB_STATE_QUEUED, JOB_STATE_RUNNING, JOB_STATE_SUCCEEDED, JOB_STATE_FAILED,
              JOB_STATE_CANCELLED, JOB_STATE_CANCELLING]
     StateChange:
@@ -571,10 +706,15 @@ components:
         statistics: {$ref: '#/components/schemas/Statistics'}
         createdAt: {type: string, format: date-time}
         attempts: {type: integer, format: int64, minimum: 0}
+        queuedAt:
+          type: string
+          format: date-time
+          description: when it last entered the queue (its submission, or a requeue)
     ListJobsResponse:
       type: object
       properties:
         jobs: {type: array, items: {$ref: '#/components/schemas/Job'}}
+        nextPageToken: {type: string, description: 'pass as pageToken for the next page; empty on the last page'}
 
     MethodParameter:
       type: object

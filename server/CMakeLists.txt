@@ -7,8 +7,10 @@ add_library(dacrt_service_core STATIC
   core/data_folder_lock.cpp
   core/durable_file.cpp
   core/ids.cpp
+  core/job_listing.cpp
   core/job_outputs.cpp
   core/job_queue.cpp
+  core/job_retention.cpp
   core/job_runner.cpp
   core/job_store.cpp
   core/job_validation.cpp

@@ -87,7 +87,8 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
     static const std::set<std::string> known{
         "--listen",         "--grpc-listen",       "--data-dir",         "--token",
         "--workers",        "--threads-per-job",   "--max-upload-mb",    "--max-queued-jobs",
-        "--max-pixel-samples", "--max-bounces",    "--request-timeout"};
+        "--max-pixel-samples", "--max-bounces",    "--request-timeout",  "--keep-finished-jobs",
+        "--keep-days"};
     if (!known.contains(option)) {
       throw std::invalid_argument(option.starts_with("-") ? option + ": unknown option"
                                                           : "'" + option + "': unexpected argument");
@@ -126,6 +127,10 @@ ServerOptions parse_server_options(const std::vector<std::string>& args, const c
       limits.max_bounces = parse_integer<int>(option, value, 0, 64);
     } else if (option == "--request-timeout") {
       limits.request_timeout_seconds = parse_integer<int>(option, value, 1, 3600);
+    } else if (option == "--keep-finished-jobs") {
+      options.config.keep_finished_jobs = parse_integer<int>(option, value, 0, 100'000'000);
+    } else if (option == "--keep-days") {
+      options.config.keep_days = parse_integer<int>(option, value, 0, 36500);
     }
   }
   if (options.help || options.version) return options;
@@ -161,6 +166,8 @@ proto/openapi.yaml) and the gRPC RenderService, over one job queue and one data 
   --max-pixel-samples N     largest width * height * spp of a job (default 268435456)
   --max-bounces N           largest bounces of a job (default 32)
   --request-timeout S       seconds to read a request or write a response (default 30)
+  --keep-finished-jobs N    keep the newest N finished jobs, remove older ones with their files (default 0: all)
+  --keep-days D             remove finished jobs D days after they finished (default 0: never)
   --help, --version
 
 Once both listeners are bound it prints one line, "dacrt-server: listening http=HOST:PORT grpc=HOST:PORT".

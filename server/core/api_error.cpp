@@ -10,6 +10,7 @@ const char* error_code_name(ErrorCode code) {
     case ErrorCode::method_not_allowed: return "method_not_allowed";
     case ErrorCode::conflict: return "conflict";
     case ErrorCode::not_ready: return "not_ready";
+    case ErrorCode::failed_precondition: return "failed_precondition";
     case ErrorCode::payload_too_large: return "payload_too_large";
     case ErrorCode::unsupported_media: return "unsupported_media_type";
     case ErrorCode::resource_exhausted: return "resource_exhausted";

@@ -15,6 +15,7 @@ enum class ErrorCode {
   method_not_allowed,  ///< 405
   conflict,            ///< 409: an idempotency key reused for a different job, deleting a scene in use, ...
   not_ready,           ///< 409: an output of a job that has not succeeded (yet)
+  failed_precondition, ///< 409: the job is not in a state the action needs (deleting a running job, ...)
   payload_too_large,   ///< 413: upload or body over the limit
   unsupported_media,   ///< 415: a body of a content type the route does not take
   resource_exhausted,  ///< 429: the queue is full (retry_after_seconds says when to try again)

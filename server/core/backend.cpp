@@ -22,8 +22,10 @@
 #include "server/core/data_folder_lock.h"
 #include "server/core/durable_file.h"
 #include "server/core/ids.h"
+#include "server/core/job_listing.h"
 #include "server/core/job_outputs.h"
 #include "server/core/job_queue.h"
+#include "server/core/job_retention.h"
 #include "server/core/job_runner.h"
 #include "server/core/job_store.h"
 #include "server/core/job_validation.h"
@@ -52,6 +54,10 @@ ServiceConfig checked(ServiceConfig config) {
   if (l.max_queued_jobs < 1) bad("max_queued_jobs must be at least 1");
   if (l.max_scenes < 0) bad("max_scenes must not be negative");
   if (l.max_upload_bytes < 1 || l.max_body_bytes < 1) bad("max_upload_bytes and max_body_bytes must be positive");
+  if (config.keep_finished_jobs < 0) bad("keep_finished_jobs must not be negative");
+  if (config.keep_days < 0 || config.keep_days > 36500) bad("keep_days must be in 0..36500");
+  // A default the server would refuse is no default: refuse to start instead (the others are lowered to fit).
+  if (const std::string conflict = defaults_conflict(l); !conflict.empty()) bad(conflict);
   if (config.threads_per_job == 0) config.threads_per_job = std::max(1, hardware_threads() / config.workers);
   return config;
 }
@@ -103,9 +109,43 @@ struct Backend::State {
   JobQueue queue;
   JobRunner runner;
   std::mutex submit_mutex;
-  std::chrono::system_clock::time_point last_created;  ///< the newest job's created_at (under submit_mutex)
+  std::chrono::system_clock::time_point last_created;  ///< the newest created_at or queued_at (under submit_mutex)
+  std::mutex retention_mutex;  ///< one retention pass at a time (workers finish jobs side by side)
   std::atomic<bool> stopping{false};
   std::unique_ptr<WorkerPool> workers;  // last: started once everything above exists, stopped first
+
+  /// A time for created_at and queued_at, strictly increasing within the process, so that the list and the
+  /// queue after a restart keep the order of acceptance. Under submit_mutex.
+  std::string next_stamp() {
+    const auto now = std::chrono::system_clock::now();
+    last_created = std::max(now, last_created + std::chrono::microseconds(1));
+    return format_rfc3339(last_created);
+  }
+
+  /// Removes the finished jobs beyond config.keep_finished_jobs / keep_days. A job deleted meanwhile by its
+  /// client is skipped; a job whose files cannot be removed is left to the next pass.
+  void apply_retention() {
+    const RetentionPolicy policy{config.keep_finished_jobs, config.keep_days};
+    if (policy.keeps_all()) return;
+    std::lock_guard lock(retention_mutex);
+    for (const std::string& id : jobs_past_retention(jobs.finished_jobs(), policy, std::chrono::system_clock::now())) {
+      try {
+        jobs.remove_finished(id);
+      } catch (const ApiError&) {
+        // Gone already (deleted by its client), or its files could not be removed now.
+      }
+    }
+  }
+
+  void check_queue_room() const {
+    if (queue.size() >= size_t(config.limits.max_queued_jobs)) {
+      const int retry = retry_after_seconds();
+      throw ApiError(ErrorCode::resource_exhausted,
+                     std::to_string(queue.size()) + " jobs are waiting, this server's limit; retry in about " +
+                         std::to_string(retry) + " s",
+                     "", retry);
+    }
+  }
 
   int retry_after_seconds() const {
     // The jobs ahead of a retry, shared among the workers, at the recent run time (2 s before any job ran).
@@ -120,9 +160,15 @@ Backend::Backend(ServiceConfig config) : state_(std::make_unique<State>(std::mov
   State& s = *state_;
   JobStore::Recovered recovered = s.jobs.recover();
   for (size_t i = 0; i < recovered.cancelled; ++i) s.metrics.count_finished("cancelled", 0.0);
-  for (std::string& id : recovered.requeued) s.queue.push(std::move(id));
-  s.workers = std::make_unique<WorkerPool>(s.config.workers, s.queue,
-                                           [&s](const std::string& id, int worker) { s.runner.run(id, worker); });
+  for (std::string& id : recovered.requeued) {
+    const int priority = s.jobs.snapshot(id).job.spec().priority();
+    s.queue.push(std::move(id), priority);
+  }
+  s.apply_retention();
+  s.workers = std::make_unique<WorkerPool>(s.config.workers, s.queue, [&s](const std::string& id, int worker) {
+    s.runner.run(id, worker);
+    s.apply_retention();  // also while stopping: the job that just finished counts
+  });
 }
 
 Backend::~Backend() {
@@ -212,24 +258,17 @@ SubmitResult Backend::submit_job(v1::RenderJob spec, const std::string& idempote
     throw ApiError(ErrorCode::not_found, "sceneId: no scene with the id '" + filled.scene_id() + "'", "sceneId");
   }
   check_job_against_scene(filled, *scene);
-  if (s.queue.size() >= size_t(s.config.limits.max_queued_jobs)) {
-    const int retry = s.retry_after_seconds();
-    throw ApiError(ErrorCode::resource_exhausted,
-                   std::to_string(s.queue.size()) + " jobs are waiting, this server's limit; retry in about " +
-                       std::to_string(retry) + " s",
-                   "", retry);
-  }
+  s.check_queue_room();
   v1::Job job;
   job.set_id(new_job_id());
   *job.mutable_spec() = filled;
-  // Strictly increasing within the process: a restart queues jobs again in the order of created_at.
-  const auto now = std::chrono::system_clock::now();
-  s.last_created = std::max(now, s.last_created + std::chrono::microseconds(1));
-  job.set_created_at(format_rfc3339(s.last_created));
+  // Strictly increasing within the process: a restart queues jobs again in the order of queued_at.
+  job.set_created_at(s.next_stamp());
+  job.set_queued_at(job.created_at());
   job.mutable_progress()->set_phase("queued");
   change_state(job, v1::JOB_STATE_QUEUED, "submitted");
   s.jobs.insert(job);  // durable before anyone hears of the job
-  s.queue.push(job.id());
+  s.queue.push(job.id(), filled.priority());
   s.metrics.count_submitted();
   return {std::move(job), true};
 }
@@ -245,6 +284,10 @@ std::vector<v1::Job> Backend::list_jobs(v1::JobState state, int limit) const {
     throw ApiError(ErrorCode::invalid_argument, "state: " + std::to_string(int(state)) + " is not a job state", "state");
   }
   return state_->jobs.list(state, size_t(limit));
+}
+
+v1::ListJobsResponse Backend::list_job_page(const v1::ListJobsRequest& request) const {
+  return state_->jobs.page(checked_listing(request));
 }
 
 v1::Job Backend::cancel_job(const std::string& id) {
@@ -285,7 +328,66 @@ v1::Job Backend::cancel_job(const std::string& id) {
                                                                                : "been cancelled"),
                    "id");
   }
-  if (before == v1::JOB_STATE_QUEUED) s.queue.remove(id);  // false when a worker took it just now: it skips it
+  if (before == v1::JOB_STATE_QUEUED) {
+    s.queue.remove(id);  // false when a worker took it just now: it skips it
+    s.apply_retention();  // a finished job more
+  }
+  return after;
+}
+
+void Backend::delete_job(const std::string& id) {
+  if (!is_job_id(id)) job_not_found(id);
+  if (const std::optional<v1::JobState> unfinished = state_->jobs.remove_finished(id)) {
+    throw ApiError(ErrorCode::failed_precondition,
+                   "the job " + id + " is " + job_state_name(*unfinished) +
+                       "; only a finished job (succeeded, failed or cancelled) can be deleted: cancel it first",
+                   "id");
+  }
+}
+
+v1::Job Backend::requeue_job(const std::string& id) {
+  State& s = *state_;
+  if (!is_job_id(id)) job_not_found(id);
+  if (s.stopping) throw ApiError(ErrorCode::unavailable, "the server is shutting down");
+  const auto refuse_state = [&](v1::JobState state) {
+    throw ApiError(ErrorCode::failed_precondition,
+                   "the job " + id + " is " + job_state_name(state) +
+                       "; only a failed or cancelled job can be requeued",
+                   "id");
+  };
+  // Under submit_mutex as a submission: the queue bound, and a scene that cannot disappear meanwhile; and two
+  // requeues of one job one after the other, so that neither removes the files of the run the other started.
+  std::lock_guard lock(s.submit_mutex);
+  const v1::Job before = s.jobs.snapshot(id).job;
+  if (before.state() != v1::JOB_STATE_FAILED && before.state() != v1::JOB_STATE_CANCELLED) refuse_state(before.state());
+  if (!s.scenes.find(before.spec().scene_id())) {
+    throw ApiError(ErrorCode::not_found,
+                   "sceneId: the job's scene '" + before.spec().scene_id() + "' no longer exists", "sceneId");
+  }
+  s.check_queue_room();
+  // Final, so nothing writes its files now; removed before it can run again and write new ones.
+  remove_job_outputs(s.jobs.job_folder(id));
+  const std::string stamp = s.next_stamp();
+  v1::JobState found = v1::JOB_STATE_UNSPECIFIED;
+  const v1::Job after = s.jobs.update(
+      id,
+      [&](JobEntry& e) {
+        found = e.job.state();
+        if (found != v1::JOB_STATE_FAILED && found != v1::JOB_STATE_CANCELLED) return false;
+        e.control = std::make_shared<JobControl>();
+        e.queued_since = std::chrono::steady_clock::now();
+        e.job.clear_error();
+        e.job.clear_timings();
+        e.job.clear_statistics();
+        e.job.mutable_progress()->Clear();
+        e.job.mutable_progress()->set_phase("queued");
+        e.job.set_queued_at(stamp);
+        change_state(e.job, v1::JOB_STATE_QUEUED, "requeued by the client");
+        return true;
+      },
+      JobStore::Durability::on_disk);
+  if (found != v1::JOB_STATE_FAILED && found != v1::JOB_STATE_CANCELLED) refuse_state(found);
+  s.queue.push(id, after.spec().priority());
   return after;
 }
 

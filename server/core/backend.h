@@ -53,7 +53,9 @@ class Backend {
  public:
   /// Opens (or creates) config.data_dir: reads every stored scene and job record, removes leftovers of
   /// interrupted writes, puts jobs that were queued or running back in the queue (with the reason "requeued after
-  /// a server restart"), makes jobs that were being cancelled CANCELLED, and starts the workers. Throws ApiError(internal) when the folder cannot be used, and
+  /// a server restart", by priority, then in the order they were queued), makes jobs that were being cancelled
+  /// CANCELLED, applies the retention (config.keep_finished_jobs, keep_days; again after each job finishes), and
+  /// starts the workers. Throws ApiError(internal) when the folder cannot be used, and
   /// std::invalid_argument for a bad config.
   explicit Backend(ServiceConfig config);
   /// Stops the workers: running renders are stopped and stay queued on disk, so the next start runs them again;
@@ -83,14 +85,26 @@ class Backend {
   /// ApiError(resource_exhausted) with retry_after_seconds when the queue is full.
   SubmitResult submit_job(v1::RenderJob spec, const std::string& idempotency_key = {});
   v1::Job get_job(const std::string& id) const;  ///< ApiError(not_found)
-  /// Newest first; state UNSPECIFIED lists all; limit 0: all.
+  /// Newest first; state UNSPECIFIED lists all; limit 0: all (unpaged, for the service's own use and tests).
   std::vector<v1::Job> list_jobs(v1::JobState state = v1::JOB_STATE_UNSPECIFIED, int limit = 0) const;
+  /// ListJobs: one page of the jobs that pass the request's filters (state, name, labels), newest first by
+  /// (created_at, id), and the token of the next page (empty on the last); see job_listing.h. ApiError(
+  /// invalid_argument) naming a bad field (pageToken for a token this server did not give out).
+  v1::ListJobsResponse list_job_page(const v1::ListJobsRequest& request) const;
   /// Never waits for a render. A queued job is cancelled at once (CANCELLED). A running one becomes CANCELLING
   /// (the request in its history, on disk before this returns) and its worker makes it CANCELLED once the render
   /// has stopped and its partial outputs are removed, even when the render had already finished; watch it with
   /// wait_for_change. A cancelling job is returned unchanged. Returns the job after. ApiError(not_found);
   /// ApiError(conflict) when it had already finished (succeeded, failed or cancelled).
   v1::Job cancel_job(const std::string& id);
+  /// Removes a finished (succeeded, failed or cancelled) job, its record and its files. ApiError(not_found);
+  /// ApiError(failed_precondition) naming the state for a queued, running or cancelling job.
+  void delete_job(const std::string& id);
+  /// Queues a failed or cancelled job again: its old output files are removed, it becomes QUEUED ("requeued by
+  /// the client", its history kept; error, timings and statistics cleared) durably and goes into the queue at its
+  /// priority, as a submission would. ApiError(failed_precondition) for any other state; ApiError(not_found) when
+  /// the job or its scene is gone; ApiError(resource_exhausted) when the queue is full.
+  v1::Job requeue_job(const std::string& id);
   /// Waits until the job's version exceeds `seen_version` or `timeout` passes; returns the snapshot then (its
   /// version equals seen_version after a timeout without change). ApiError(not_found).
   JobSnapshot wait_for_change(const std::string& id, uint64_t seen_version, std::chrono::milliseconds timeout) const;

@@ -20,6 +20,16 @@ inline constexpr double kDefaultFovYDegrees = 45.0;  ///< CameraPose's default
 inline constexpr double kMaxRadiance = 1e6;
 /// client_token / Idempotency-Key: at most this many printable ASCII characters.
 inline constexpr size_t kMaxClientTokenLength = 128;
+/// A job's name: at most this many printable ASCII characters.
+inline constexpr size_t kMaxJobNameLength = 128;
+/// Labels as Kubernetes and Google Cloud have them: this many at most, keys [a-z][a-z0-9_-]{0,62}, values of at
+/// most 63 printable ASCII characters.
+inline constexpr size_t kMaxJobLabels = 16;
+inline constexpr size_t kMaxLabelKeyLength = 63;
+inline constexpr size_t kMaxLabelValueLength = 63;
+/// A job's priority (higher runs first); 0 when the request leaves it out.
+inline constexpr int kMinJobPriority = -100;
+inline constexpr int kMaxJobPriority = 100;
 
 /// The methods a job may ask for; naive (brute force) exists in the engine for tests only.
 inline constexpr const char* kJobMethods[] = {"afra", "ours", "embree"};

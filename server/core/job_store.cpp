@@ -66,17 +66,20 @@ JobStore::Recovered JobStore::recover() {
     throw ApiError(ErrorCode::internal, "cannot read the job folder '" + jobs_folder_.string() + "': " +
                                             error.message());
   }
-  // Acceptance order: created_at has milliseconds; the id breaks ties so that every start orders them alike.
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    if (a->job.created_at() != b->job.created_at()) return a->job.created_at() < b->job.created_at();
+  // Queue order: when each entered the queue (queued_at has microseconds; records of older versions have only
+  // created_at); the id breaks ties so that every start orders them alike. The queue then puts higher
+  // priorities first.
+  const auto queued_at = [](const v1::Job& job) { return job.queued_at().empty() ? job.created_at() : job.queued_at(); };
+  std::sort(found.begin(), found.end(), [&](const auto& a, const auto& b) {
+    if (queued_at(a->job) != queued_at(b->job)) return queued_at(a->job) < queued_at(b->job);
     return a->job.id() < b->job.id();
   });
   Recovered recovered;
   const auto now = std::chrono::steady_clock::now();
   for (std::shared_ptr<JobEntry>& entry : found) {
     v1::Job& job = entry->job;
-    entry->sequence = next_sequence_++;
     entry->queued_since = now;
+    if (job.queued_at().empty()) job.set_queued_at(job.created_at());  // a record of an older version
     if (job.state() == v1::JOB_STATE_QUEUED || job.state() == v1::JOB_STATE_RUNNING) {
       change_state(job, v1::JOB_STATE_QUEUED, "requeued after a server restart");
       job.mutable_progress()->Clear();
@@ -112,7 +115,6 @@ void JobStore::insert(const v1::Job& job) {
   create_directory_durably(job_folder(job.id()));
   write_record(*entry, job, entry->version);
   std::lock_guard lock(mutex_);
-  entry->sequence = next_sequence_++;
   if (!job.spec().client_token().empty()) by_token_[job.spec().client_token()] = job.id();
   jobs_[job.id()] = std::move(entry);
   changed_.notify_all();
@@ -136,12 +138,68 @@ std::vector<v1::Job> JobStore::list(v1::JobState state, size_t limit) const {
   for (const auto& [id, e] : jobs_) {
     if (state == v1::JOB_STATE_UNSPECIFIED || e->job.state() == state) matching.push_back(e);
   }
-  std::sort(matching.begin(), matching.end(), [](const auto& a, const auto& b) { return a->sequence > b->sequence; });
+  std::sort(matching.begin(), matching.end(),
+            [](const auto& a, const auto& b) { return list_key(a->job) > list_key(b->job); });
   if (limit > 0 && matching.size() > limit) matching.resize(limit);
   std::vector<v1::Job> out;
   out.reserve(matching.size());
   for (const auto& e : matching) out.push_back(e->job);
   return out;
+}
+
+v1::ListJobsResponse JobStore::page(const JobListing& listing) const {
+  // The keys and entries of the matching jobs after the cursor; only the page's own jobs are copied.
+  std::vector<std::pair<JobListKey, const JobEntry*>> matching;
+  v1::ListJobsResponse response;
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) {
+    JobListKey key = list_key(e->job);
+    if (listing.after && !(key < *listing.after)) continue;
+    if (matches(listing, e->job)) matching.emplace_back(std::move(key), e.get());
+  }
+  const size_t size = std::min(matching.size(), listing.page_size);
+  std::partial_sort(matching.begin(), matching.begin() + std::ptrdiff_t(size), matching.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t i = 0; i < size; ++i) *response.add_jobs() = matching[i].second->job;
+  if (matching.size() > size) response.set_next_page_token(page_token_after(response.jobs(int(size) - 1)));
+  return response;
+}
+
+std::vector<FinishedJob> JobStore::finished_jobs() const {
+  std::vector<FinishedJob> finished;
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, e] : jobs_) {
+    if (is_final_state(e->job.state())) finished.push_back({id, finished_at(e->job)});
+  }
+  return finished;
+}
+
+std::optional<v1::JobState> JobStore::remove_finished(const std::string& id) {
+  std::shared_ptr<JobEntry> e;
+  {
+    std::lock_guard lock(mutex_);
+    e = entry(id);
+    if (!is_final_state(e->job.state())) return e->job.state();
+    const std::string& token = e->job.spec().client_token();
+    if (!token.empty()) by_token_.erase(token);
+    jobs_.erase(id);
+    ++e->version;
+    changed_.notify_all();  // waiters on the job see it gone (their next look-up is not_found)
+  }
+  // A record write that was under way (the final state's, just after the change in memory) ends first; none
+  // starts after this.
+  std::lock_guard file_lock(e->file_mutex);
+  e->removed = true;
+  const std::filesystem::path folder = job_folder(id);
+  std::error_code error;
+  std::filesystem::remove(folder / kJobRecord, error);
+  if (!error) sync_directory(folder);
+  if (!error) std::filesystem::remove_all(folder, error);
+  if (error) {
+    throw ApiError(ErrorCode::internal, "cannot remove the files of job " + id + ": " + error.message());
+  }
+  sync_directory(jobs_folder_);
+  return std::nullopt;
 }
 
 JobSnapshot JobStore::wait_for_change(const std::string& id, uint64_t seen_version,
@@ -175,6 +233,7 @@ v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntr
 
 void JobStore::write_record(JobEntry& entry, const v1::Job& job, uint64_t version) const {
   std::lock_guard lock(entry.file_mutex);
+  if (entry.removed) return;                      // deleted: its folder is gone
   if (version <= entry.written_version) return;  // a newer record is already on disk
   write_file_durably(job_folder(job.id()) / kJobRecord, record_json(job));
   entry.written_version = version;

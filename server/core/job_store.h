@@ -22,6 +22,8 @@
 
 #include "dacrt/v1/render.pb.h"
 #include "server/core/backend.h"
+#include "server/core/job_listing.h"
+#include "server/core/job_retention.h"
 
 namespace dacrt::server {
 
@@ -35,12 +37,13 @@ struct JobControl {
 struct JobEntry {
   v1::Job job;
   uint64_t version = 1;   ///< raised by every change (JobSnapshot::version)
-  uint64_t sequence = 0;  ///< order of acceptance (list order)
   std::chrono::steady_clock::time_point queued_since;  ///< submission or requeue, for Timings.queued_ms
+  /// Replaced by a requeue, so that the stop of a cancelled run does not stop the next one.
   std::shared_ptr<JobControl> control = std::make_shared<JobControl>();
 
   std::mutex file_mutex;        ///< serialises writes of this job's record
   uint64_t written_version = 0; ///< the version of the record on disk (under file_mutex)
+  bool removed = false;         ///< the job was deleted: its folder is gone, nothing is written again (file_mutex)
 };
 
 /// SUCCEEDED, FAILED or CANCELLED: nothing changes the job any more (CANCELLING is not final: it still runs).
@@ -55,7 +58,7 @@ class JobStore {
   explicit JobStore(std::filesystem::path jobs_folder);
 
   struct Recovered {
-    std::vector<std::string> requeued;  ///< oldest first, to be queued again
+    std::vector<std::string> requeued;  ///< in the order they entered the queue (queued_at), to be queued again
     size_t cancelled = 0;               ///< records found CANCELLING, now CANCELLED
   };
   /// Reads every record. Jobs that were queued or running are set back to queued with the reason "requeued after
@@ -72,6 +75,17 @@ class JobStore {
   JobSnapshot snapshot(const std::string& id) const;  ///< ApiError(not_found)
   /// Newest first; state UNSPECIFIED: all; limit 0: all.
   std::vector<v1::Job> list(v1::JobState state, size_t limit) const;
+  /// One page of the jobs that match `listing`, newest first (job_listing.h), with the token of the next page.
+  v1::ListJobsResponse page(const JobListing& listing) const;
+  /// Every finished (succeeded, failed, cancelled) job and when it finished, for retention.
+  std::vector<FinishedJob> finished_jobs() const;
+
+  /// Removes a finished job: from memory (and its client token's entry) at once, then its record and its folder
+  /// from disk, the record first, so that a crash in between leaves a folder without a record, which the next
+  /// start removes. Returns nullopt when it was removed; the job's state, and nothing changed, when the job is not
+  /// finished. ApiError(not_found); ApiError(internal) when the files cannot be removed (the job is gone from
+  /// this process, and the next start finds whatever is left of the record).
+  std::optional<v1::JobState> remove_finished(const std::string& id);
   JobSnapshot wait_for_change(const std::string& id, uint64_t seen_version, std::chrono::milliseconds timeout) const;
 
   enum class Durability { memory_only, on_disk };
@@ -96,7 +110,6 @@ class JobStore {
   mutable std::condition_variable changed_;
   std::map<std::string, std::shared_ptr<JobEntry>> jobs_;
   std::map<std::string, std::string> by_token_;  ///< client token -> job id
-  uint64_t next_sequence_ = 0;
 };
 
 }  // namespace dacrt::server

@@ -1,5 +1,6 @@
 #include "server/core/job_validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,15 +48,23 @@ void check_method(const std::string& method) {
                        " (expected one of: " + method_list() + ")");
 }
 
-void check_client_token(const std::string& token) {
-  if (token.size() > kMaxClientTokenLength) {
-    refuse("clientToken", "is " + std::to_string(token.size()) + " characters long; at most " +
-                              std::to_string(kMaxClientTokenLength) + " are allowed");
+bool is_printable_ascii(const std::string& text) {
+  for (const char c : text) {
+    if (c < 0x20 || c >= 0x7f) return false;
   }
-  for (const char c : token) {
-    if (c < 0x20 || c >= 0x7f) refuse("clientToken", "must be printable ASCII characters only");
-  }
+  return true;
 }
+
+/// At most `max_length` printable ASCII characters.
+void check_printable_text(const std::string& text, size_t max_length, const std::string& field) {
+  if (text.size() > max_length) {
+    refuse(field, "is " + std::to_string(text.size()) + " characters long; at most " + std::to_string(max_length) +
+                      " are allowed");
+  }
+  if (!is_printable_ascii(text)) refuse(field, "must be printable ASCII characters only");
+}
+
+void check_client_token(const std::string& token) { check_printable_text(token, kMaxClientTokenLength, "clientToken"); }
 
 /// A coordinate of a pose: finite, and still finite as the 32-bit float the renderer uses.
 float pose_coordinate(double value, const std::string& field) {
@@ -106,6 +115,52 @@ void check_radiance(const v1::Vec3& radiance) {
 
 }  // namespace
 
+JobDefaults job_defaults(const ServiceLimits& limits) {
+  JobDefaults d;
+  d.width = std::min(kDefaultWidth, limits.max_image_side);
+  d.height = std::min(kDefaultHeight, limits.max_image_side);
+  d.spp = std::min(kDefaultSpp, limits.max_spp);
+  d.bounces = std::min(kDefaultBounces, limits.max_bounces);
+  return d;
+}
+
+std::string defaults_conflict(const ServiceLimits& limits) {
+  const JobDefaults d = job_defaults(limits);
+  const uint64_t pixels = uint64_t(d.width) * uint64_t(d.height);
+  if (pixels <= limits.max_pixel_samples) return {};
+  return "max_pixel_samples (--max-pixel-samples) " + std::to_string(limits.max_pixel_samples) +
+         " is below the default image of " +
+         std::to_string(d.width) + " x " + std::to_string(d.height) + " pixels at 1 sample per pixel (" +
+         std::to_string(pixels) + ")";
+}
+
+bool is_label_key(const std::string& key) {
+  if (key.empty() || key.size() > kMaxLabelKeyLength || key[0] < 'a' || key[0] > 'z') return false;
+  for (const char c : key) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+void check_labels(const google::protobuf::Map<std::string, std::string>& labels, const std::string& field) {
+  if (labels.size() > kMaxJobLabels) {
+    refuse(field, std::to_string(labels.size()) + " labels; at most " + std::to_string(kMaxJobLabels) + " are allowed");
+  }
+  for (const auto& [key, value] : labels) {
+    if (!is_label_key(key)) {
+      // The key is echoed only when it is short printable text; anything else is described, not copied.
+      const bool echo = key.size() <= kMaxLabelKeyLength + 1 && is_printable_ascii(key);
+      refuse(field, (echo ? "the key '" + key + "'" : std::string("a key")) +
+                        " is not a label key (a lowercase letter, then up to 62 of a-z, 0-9, _ and -)");
+    }
+    check_printable_text(value, kMaxLabelValueLength, field + "." + key);
+  }
+}
+
+void check_job_name(const std::string& name, const std::string& field) {
+  check_printable_text(name, kMaxJobNameLength, field);
+}
+
 void apply_idempotency_key(v1::RenderJob& spec, const std::string& idempotency_key) {
   if (idempotency_key.empty()) return;
   if (!spec.client_token().empty() && spec.client_token() != idempotency_key) {
@@ -121,16 +176,20 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
   if (!is_scene_id(job.scene_id())) {
     refuse("sceneId", "is not a scene id (64 lowercase hex digits, or the built-in \"cornell\")");
   }
-  job.set_width(checked_int(spec.has_width(), spec.width(), kDefaultWidth, "width", 1, limits.max_image_side));
-  job.set_height(checked_int(spec.has_height(), spec.height(), kDefaultHeight, "height", 1, limits.max_image_side));
-  job.set_spp(checked_int(spec.has_spp(), spec.spp(), kDefaultSpp, "spp", 1, limits.max_spp));
+  const JobDefaults defaults = job_defaults(limits);
+  job.set_width(checked_int(spec.has_width(), spec.width(), defaults.width, "width", 1, limits.max_image_side));
+  job.set_height(checked_int(spec.has_height(), spec.height(), defaults.height, "height", 1, limits.max_image_side));
+  // spp left out: the default, or as many as fit max_pixel_samples at this size (at least 1).
+  const uint64_t pixels = uint64_t(job.width()) * uint64_t(job.height());
+  const int fitting_spp = int(std::clamp<uint64_t>(limits.max_pixel_samples / pixels, 1, uint64_t(defaults.spp)));
+  job.set_spp(checked_int(spec.has_spp(), spec.spp(), fitting_spp, "spp", 1, limits.max_spp));
   const uint64_t samples = uint64_t(job.width()) * uint64_t(job.height()) * uint64_t(job.spp());
   if (samples > limits.max_pixel_samples) {
     refuse("spp", "width x height x spp = " + std::to_string(job.width()) + " x " + std::to_string(job.height()) +
                       " x " + std::to_string(job.spp()) + " = " + std::to_string(samples) +
                       " samples is over this server's limit of " + std::to_string(limits.max_pixel_samples));
   }
-  job.set_bounces(checked_int(spec.has_bounces(), spec.bounces(), kDefaultBounces, "bounces", 0, limits.max_bounces));
+  job.set_bounces(checked_int(spec.has_bounces(), spec.bounces(), defaults.bounces, "bounces", 0, limits.max_bounces));
   job.set_method(spec.has_method() ? spec.method() : kDefaultMethod);
   check_method(job.method());
   if (!spec.has_seed()) job.set_seed(kDefaultSeed);
@@ -147,6 +206,9 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
   }
   check_radiance(job.environment().radiance());
   check_client_token(job.client_token());
+  check_job_name(job.name(), "name");
+  check_labels(job.labels(), "labels");
+  job.set_priority(checked_int(true, spec.priority(), 0, "priority", kMinJobPriority, kMaxJobPriority));
   return job;
 }
 

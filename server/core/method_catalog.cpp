@@ -1,6 +1,7 @@
 #include "server/core/method_catalog.h"
 
 #include "server/core/job_defaults.h"
+#include "server/core/job_validation.h"
 
 namespace dacrt::server {
 namespace {
@@ -41,15 +42,17 @@ void add(v1::Method& method, const char* name, const char* type, const std::stri
 
 void add_parameters(v1::Method& method, const JobBounds& bounds) {
   const ServiceLimits& l = bounds.limits;
+  const JobDefaults d = job_defaults(l);  // within this server's limits
   using std::to_string;
   add(method, "sceneId", "string", "", "", "",
       "Required: an uploaded scene's id (64 hex digits) or \"cornell\", the built-in scene");
-  add(method, "width", "int32", to_string(kDefaultWidth), "1", to_string(l.max_image_side), "Image width in pixels");
-  add(method, "height", "int32", to_string(kDefaultHeight), "1", to_string(l.max_image_side),
-      "Image height in pixels");
-  add(method, "spp", "int32", to_string(kDefaultSpp), "1", to_string(l.max_spp),
-      ("Samples per pixel; width x height x spp must not exceed " + to_string(l.max_pixel_samples)).c_str());
-  add(method, "bounces", "int32", to_string(kDefaultBounces), "0", to_string(l.max_bounces),
+  add(method, "width", "int32", to_string(d.width), "1", to_string(l.max_image_side), "Image width in pixels");
+  add(method, "height", "int32", to_string(d.height), "1", to_string(l.max_image_side), "Image height in pixels");
+  add(method, "spp", "int32", to_string(d.spp), "1", to_string(l.max_spp),
+      ("Samples per pixel; width x height x spp must not exceed " + to_string(l.max_pixel_samples) +
+       " (left out: the default, or fewer, at least 1, where the default would exceed it)")
+          .c_str());
+  add(method, "bounces", "int32", to_string(d.bounces), "0", to_string(l.max_bounces),
       "Maximum path depth; 0 shows emitters and the environment directly");
   add(method, "method", "string", kDefaultMethod, "", "", "afra, ours or embree");
   add(method, "seed", "uint64", to_string(kDefaultSeed), "0", "18446744073709551615",
@@ -65,6 +68,13 @@ void add_parameters(v1::Method& method, const JobBounds& bounds) {
       "Also write albedo, normal and depth layers into the EXR");
   add(method, "clientToken", "string", "", "", to_string(kMaxClientTokenLength) + " characters",
       "Idempotency: a job submitted again with the same token (or Idempotency-Key header) returns the first job");
+  add(method, "name", "string", "", "", to_string(kMaxJobNameLength) + " characters",
+      "What the client calls the job (printable ASCII); GET /v1/jobs?name= filters on it");
+  add(method, "labels", "map<string, string>", "{}", "", to_string(kMaxJobLabels) + " labels",
+      "Keys [a-z][a-z0-9_-]{0,62}, values of at most 63 printable ASCII characters; GET /v1/jobs?label=key=value "
+      "filters on them");
+  add(method, "priority", "int32", "0", to_string(kMinJobPriority), to_string(kMaxJobPriority),
+      "Higher runs first; jobs of one priority run in the order they were queued");
 }
 
 }  // namespace

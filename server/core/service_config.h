@@ -28,6 +28,10 @@ struct ServiceConfig {
   /// Paths a job traces together (RenderSettings::max_paths_per_wave: about 140 bytes each, so the memory of a
   /// running job); 0: the renderer's default (2^24, about 2.3 GiB). The image does not depend on it.
   uint64_t max_paths_per_wave = 0;
+  /// Retention of finished (succeeded, failed, cancelled) jobs, applied at start and after each job finishes,
+  /// oldest finished first; queued and running jobs are never removed. 0: keep all.
+  int keep_finished_jobs = 0;  ///< keep the newest this many finished jobs
+  int keep_days = 0;           ///< remove finished jobs that finished more than this many days ago
   ServiceLimits limits;
 };
 

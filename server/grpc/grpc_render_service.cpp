@@ -144,10 +144,26 @@ grpc::Status GrpcRenderService::CancelJob(grpc::ServerContext* context, const v1
   });
 }
 
+grpc::Status GrpcRenderService::DeleteJob(grpc::ServerContext* context, const v1::DeleteJobRequest* request,
+                                          v1::DeleteJobResponse*) {
+  return answer_call(backend_, token_, *context, [&] {
+    backend_.delete_job(request->id());
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status GrpcRenderService::RequeueJob(grpc::ServerContext* context, const v1::RequeueJobRequest* request,
+                                           v1::Job* response) {
+  return answer_call(backend_, token_, *context, [&] {
+    *response = backend_.requeue_job(request->id());
+    return grpc::Status::OK;
+  });
+}
+
 grpc::Status GrpcRenderService::ListJobs(grpc::ServerContext* context, const v1::ListJobsRequest* request,
                                          v1::ListJobsResponse* response) {
   return answer_call(backend_, token_, *context, [&] {
-    for (v1::Job& job : backend_.list_jobs(request->state(), request->limit())) *response->add_jobs() = std::move(job);
+    *response = backend_.list_job_page(*request);
     return grpc::Status::OK;
   });
 }

@@ -37,6 +37,11 @@ class GrpcRenderService final : public v1::RenderService::Service {
                         grpc::ServerWriter<v1::Job>* writer) override;
   grpc::Status CancelJob(grpc::ServerContext* context, const v1::CancelJobRequest* request,
                          v1::Job* response) override;
+  grpc::Status DeleteJob(grpc::ServerContext* context, const v1::DeleteJobRequest* request,
+                         v1::DeleteJobResponse* response) override;
+  grpc::Status RequeueJob(grpc::ServerContext* context, const v1::RequeueJobRequest* request,
+                          v1::Job* response) override;
+  /// One page (Backend::list_job_page): filters, page_size, page_token; next_page_token empty on the last page.
   grpc::Status ListJobs(grpc::ServerContext* context, const v1::ListJobsRequest* request,
                         v1::ListJobsResponse* response) override;
   /// Streams the output file in chunks of kImageChunkBytes; the first carries content_type and total_bytes.

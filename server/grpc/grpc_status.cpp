@@ -10,6 +10,7 @@ grpc::StatusCode grpc_status_code(ErrorCode code) {
     case ErrorCode::method_not_allowed: return grpc::StatusCode::UNIMPLEMENTED;
     case ErrorCode::conflict: return grpc::StatusCode::ALREADY_EXISTS;
     case ErrorCode::not_ready: return grpc::StatusCode::FAILED_PRECONDITION;
+    case ErrorCode::failed_precondition: return grpc::StatusCode::FAILED_PRECONDITION;
     case ErrorCode::payload_too_large: return grpc::StatusCode::RESOURCE_EXHAUSTED;
     // gRPC has no code for a wrong content type; the request is malformed as far as a client can tell.
     case ErrorCode::unsupported_media: return grpc::StatusCode::INVALID_ARGUMENT;

@@ -14,6 +14,7 @@ int http_status(ErrorCode code) {
     case ErrorCode::method_not_allowed: return 405;
     case ErrorCode::conflict: return 409;
     case ErrorCode::not_ready: return 409;
+    case ErrorCode::failed_precondition: return 409;
     case ErrorCode::payload_too_large: return 413;
     case ErrorCode::unsupported_media: return 415;
     case ErrorCode::resource_exhausted: return 429;

@@ -37,7 +37,9 @@ void handle_submit_job(HttpContext& context, const httplib::Request& request, ht
                        const httplib::ContentReader& reader);
 void handle_list_jobs(HttpContext& context, const httplib::Request& request, httplib::Response& response);
 void handle_get_job(HttpContext& context, const httplib::Request& request, httplib::Response& response);
+void handle_delete_job(HttpContext& context, const httplib::Request& request, httplib::Response& response);
 void handle_cancel_job(HttpContext& context, const httplib::Request& request, httplib::Response& response);
+void handle_requeue_job(HttpContext& context, const httplib::Request& request, httplib::Response& response);
 
 // A job's files (job_output_handlers.cpp): streamed from disk with their Content-Type and Content-Length.
 void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,

@@ -10,7 +10,7 @@ std::string HttpRoute::path_regex() const {
     const char c = path_template[i];
     if (c == '{') {
       const size_t close = path_template.find('}', i);
-      pattern += "([^/]+)";
+      pattern += "([^/:]+)";
       i = close;
     } else if (std::string_view(".+*?^$()[]|\\").find(c) != std::string_view::npos) {
       pattern += '\\';
@@ -31,7 +31,9 @@ const std::vector<HttpRoute>& http_routes() {
       {RouteId::submit_job, "POST", "/v1/jobs", RouteBody::json},
       {RouteId::list_jobs, "GET", "/v1/jobs"},
       {RouteId::get_job, "GET", "/v1/jobs/{id}"},
-      {RouteId::cancel_job, "DELETE", "/v1/jobs/{id}"},
+      {RouteId::delete_job, "DELETE", "/v1/jobs/{id}"},
+      {RouteId::cancel_job, "POST", "/v1/jobs/{id}:cancel"},
+      {RouteId::requeue_job, "POST", "/v1/jobs/{id}:requeue"},
       {RouteId::job_image, "GET", "/v1/jobs/{id}/image.exr"},
       {RouteId::job_statistics, "GET", "/v1/jobs/{id}/stats.json"},
       {RouteId::job_preview, "GET", "/v1/jobs/{id}/preview.png"},
@@ -53,13 +55,26 @@ RouteMatch match_route(const std::string& method, const std::string& path) {
   const std::string& wanted = method == "HEAD" ? std::string("GET") : method;
   RouteMatch match;
   const auto& routes = http_routes();
+  bool known = false, any_needs_auth = false;
   for (size_t i = 0; i < routes.size(); ++i) {
     if (!std::regex_match(path, patterns[i])) continue;
+    known = true;
+    any_needs_auth = any_needs_auth || routes[i].needs_auth;
     match.allowed.push_back(routes[i].method);
     if (routes[i].method == wanted) match.route = &routes[i];
   }
   if (match.route) match.allowed.clear();
+  match.needs_auth = !known || any_needs_auth;
   return match;
+}
+
+bool is_method_token(const std::string& method) {
+  if (method.empty()) return false;
+  for (const char c : method) {
+    const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!alnum && std::string_view("!#$%&'*+-.^_`|~").find(c) == std::string_view::npos) return false;
+  }
+  return true;
 }
 
 }  // namespace dacrt::server

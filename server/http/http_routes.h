@@ -16,7 +16,9 @@ enum class RouteId {
   submit_job,
   list_jobs,
   get_job,
+  delete_job,
   cancel_job,
+  requeue_job,
   job_image,
   job_statistics,
   job_preview,
@@ -40,7 +42,8 @@ struct HttpRoute {
   RouteBody body = RouteBody::none;
   bool needs_auth = true;     ///< false only for GET /healthz
 
-  /// The template as an anchored-by-use regex (std::regex_match): "{id}" becomes "([^/]+)", dots are literal.
+  /// The template as an anchored-by-use regex (std::regex_match): "{id}" becomes "([^/:]+)", dots are literal.
+  /// An id never holds a colon, so "/v1/jobs/{id}" does not match the custom methods "/v1/jobs/{id}:cancel".
   std::string path_regex() const;
 };
 
@@ -50,10 +53,16 @@ const std::vector<HttpRoute>& http_routes();
 struct RouteMatch {
   const HttpRoute* route = nullptr;  ///< the route for this method and path; null when none
   std::vector<std::string> allowed;  ///< with no route: the methods the path takes (empty: an unknown path)
+  /// False when the path is known and none of its routes needs the token (/healthz): then any method on it is
+  /// answered without one (a wrong method gets its 405, not a 401).
+  bool needs_auth = true;
 };
 
 /// The route for `method` and `path` (HEAD counts as GET). A known path with another method: route null and
 /// `allowed` lists the path's methods (405); an unknown path: both empty (404).
 RouteMatch match_route(const std::string& method, const std::string& path);
+
+/// Whether `method` has the form of an HTTP method (RFC 9110's token: letters, digits and !#$%&'*+-.^_`|~).
+bool is_method_token(const std::string& method);
 
 }  // namespace dacrt::server

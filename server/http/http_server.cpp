@@ -55,6 +55,28 @@ void run_guarded(Response& response, const std::function<void()>& handler) {
   }
 }
 
+/// A request line with a well-formed method that httplib does not know (QUERY, FOO, get): httplib refuses it
+/// with 400 before any route or header is looked at. On a path the API has, the method is simply not one the path
+/// allows: 405 with Allow, as for a method httplib knows (TRACE). The route table is public (openapi.yaml) and no
+/// route runs, so this needs no token (httplib has not read the headers, so none could be checked). Returns
+/// whether it answered.
+bool answer_unknown_method(const Request& request, Response& response) {
+  if (response.status != 400 || !request.path.empty() || !is_method_token(request.method) ||
+      !request.target.starts_with("/") || !request.version.starts_with("HTTP/")) {
+    return false;
+  }
+  const std::string path = request.target.substr(0, request.target.find('?'));
+  const RouteMatch match = match_route(request.method, path);
+  if (match.allowed.empty()) return false;
+  set_error_response(response, ApiError(ErrorCode::method_not_allowed,
+                                        quote_request_text(path, 120) + " takes " + joined(match.allowed) +
+                                            ", not " + quote_request_text(request.method, 16)));
+  response.set_header("Allow", joined(match.allowed));
+  // The request's headers (and any body) were not read: nothing after them on this connection is a request.
+  response.set_header("Connection", "close");
+  return true;
+}
+
 /// httplib::Server with a listen backlog fit for bursts. cpp-httplib 0.11.4 listens with a backlog of 5: a burst
 /// of connections (20 clients at once) overflows the accept queue and the kernel drops or resets some of them.
 /// listen() on a socket that already listens sets the new backlog.
@@ -84,9 +106,8 @@ struct HttpServer::Impl {
   /// The checks made before a handler runs, before the body is read. Returns true when it answered (an error).
   bool refuse_early(const Request& request, Response& response) {
     const RouteMatch match = match_route(request.method, request.path);
-    const bool open_route = match.route && !match.route->needs_auth;
     try {
-      if (!options.token.empty() && !open_route) {
+      if (!options.token.empty() && match.needs_auth) {
         const std::string authorization = request.get_header_value("Authorization");
         if (authorization.empty()) {
           throw ApiError(ErrorCode::unauthenticated, "this server needs \"Authorization: Bearer <token>\"");
@@ -173,6 +194,7 @@ struct HttpServer::Impl {
     });
     server.set_error_handler(httplib::Server::HandlerWithResponse([](const Request& request, Response& response) {
       if (!response.body.empty() || response.content_provider_) return HandlerResponse::Unhandled;
+      if (answer_unknown_method(request, response)) return HandlerResponse::Handled;
       std::string message = message_for_status(response.status);
       if (response.status == 400 && request.method.empty()) {
         message = "malformed request line (an unknown HTTP method, or a target that is not a path)";
@@ -215,6 +237,8 @@ struct HttpServer::Impl {
       server.Get(route.path_regex(), std::move(wrapped));
     } else if (route.method == "DELETE") {
       server.Delete(route.path_regex(), std::move(wrapped));
+    } else if (route.method == "POST" && route.body == RouteBody::none) {
+      server.Post(route.path_regex(), std::move(wrapped));  // a custom method (":cancel"): no body
     } else {
       throw std::logic_error("no plain handler for " + route.method + " " + route.path_template);
     }
@@ -248,7 +272,9 @@ struct HttpServer::Impl {
         case RouteId::submit_job: add_reading(route, handle_submit_job); break;
         case RouteId::list_jobs: add(route, handle_list_jobs); break;
         case RouteId::get_job: add(route, handle_get_job); break;
+        case RouteId::delete_job: add(route, handle_delete_job); break;
         case RouteId::cancel_job: add(route, handle_cancel_job); break;
+        case RouteId::requeue_job: add(route, handle_requeue_job); break;
         case RouteId::job_image:
           add(route, [](HttpContext& c, const Request& q, Response& r) { handle_job_output(c, q, r, v1::OUTPUT_KIND_EXR); });
           break;

@@ -1,9 +1,13 @@
-// POST /v1/jobs (a RenderJob; Idempotency-Key), GET /v1/jobs (?state, ?limit), GET /v1/jobs/{id},
-// DELETE /v1/jobs/{id} (cancel: 200 with the job CANCELLED when it was queued, CANCELLING when it was running,
-// unchanged when it was cancelling; 409 once finished).
+// POST /v1/jobs (a RenderJob; Idempotency-Key), GET /v1/jobs (?state, ?name, ?label=key=value (repeatable),
+// ?pageSize, ?pageToken; ?limit, pageSize's former name), GET /v1/jobs/{id}, DELETE /v1/jobs/{id} (204 for a
+// finished job, which is removed with its files; a queued or running job is cancelled instead, as before
+// POST :cancel existed: deprecated, for one release), POST /v1/jobs/{id}:cancel (200 with the job CANCELLED when
+// it was queued, CANCELLING when it was running, unchanged when it was cancelling; 409 once finished) and
+// POST /v1/jobs/{id}:requeue (a failed or cancelled job queued again; 409 otherwise).
 #include <algorithm>
 #include <cctype>
 
+#include "server/core/job_validation.h"
 #include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
 #include "server/http/proto_json.h"
@@ -24,6 +28,29 @@ v1::JobState parse_state(const std::string& text) {
                  "state: " + quote_request_text(text) +
                      " is not a job state (queued, running, cancelling, succeeded, failed, cancelled or JOB_STATE_...)",
                  "state");
+}
+
+/// Each ?label=key=value into `labels`, checked as a job's labels are (the error names the parameter "label").
+void add_label_filters(const httplib::Request& request, v1::ListJobsRequest& list) {
+  auto& labels = *list.mutable_labels();
+  const size_t count = request.get_param_value_count("label");
+  for (size_t i = 0; i < count; ++i) {
+    const std::string text = request.get_param_value("label", i);
+    const size_t equals = text.find('=');
+    if (equals == std::string::npos) {
+      throw ApiError(ErrorCode::invalid_argument,
+                     "label: " + quote_request_text(text) + " is not key=value (one label a parameter)", "label");
+    }
+    const std::string key = text.substr(0, equals);
+    const std::string value = text.substr(equals + 1);
+    const auto [place, inserted] = labels.insert({key, value});
+    if (!inserted && place->second != value) {
+      throw ApiError(ErrorCode::invalid_argument,
+                     "label: " + quote_request_text(key) + " is given twice with different values; a job has one",
+                     "label");
+    }
+  }
+  check_labels(labels, "label");
 }
 
 void set_job_response(httplib::Response& response, const v1::Job& job) {
@@ -55,14 +82,20 @@ void handle_submit_job(HttpContext& context, const httplib::Request& request, ht
 }
 
 void handle_list_jobs(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
-  check_query_parameters(request, {"state", "limit"});
-  const v1::JobState state =
-      request.has_param("state") ? parse_state(request.get_param_value("state")) : v1::JOB_STATE_UNSPECIFIED;
-  const int limit =
-      request.has_param("limit") ? int(integer_parameter("limit", request.get_param_value("limit"), 0, 1'000'000)) : 0;
-  v1::ListJobsResponse list;
-  for (v1::Job& job : context.backend.list_jobs(state, limit)) *list.add_jobs() = std::move(job);
-  response.set_content(to_json(list), "application/json");
+  check_query_parameters(request, {"state", "limit", "pageSize", "pageToken", "name", "label"}, {"label"});
+  v1::ListJobsRequest list;
+  if (request.has_param("state")) list.set_state(parse_state(request.get_param_value("state")));
+  // Both bounded as ListJobs bounds them, so that an out-of-range number is named before it is cut to an int32.
+  if (request.has_param("limit")) {
+    list.set_limit(int(integer_parameter("limit", request.get_param_value("limit"), 0, 1000)));
+  }
+  if (request.has_param("pageSize")) {
+    list.set_page_size(int(integer_parameter("pageSize", request.get_param_value("pageSize"), 0, 1000)));
+  }
+  if (request.has_param("pageToken")) list.set_page_token(request.get_param_value("pageToken"));
+  if (request.has_param("name")) list.set_name(request.get_param_value("name"));
+  add_label_filters(request, list);
+  response.set_content(to_json(context.backend.list_job_page(list)), "application/json");
 }
 
 void handle_get_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
@@ -70,9 +103,36 @@ void handle_get_job(HttpContext& context, const httplib::Request& request, httpl
   set_job_response(response, context.backend.get_job(checked_job_id(request)));
 }
 
+void handle_delete_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
+  check_query_parameters(request, {});
+  const std::string id = checked_job_id(request);
+  // A job can change between the two calls (finish while it is cancelled): the second try sees the new state.
+  for (int attempt = 0;; ++attempt) {
+    try {
+      context.backend.delete_job(id);
+      response.status = 204;
+      return;
+    } catch (const ApiError& error) {
+      if (error.code() != ErrorCode::failed_precondition || attempt > 0) throw;
+    }
+    // Deprecated (for one release): DELETE of an unfinished job cancels it, as it did before POST :cancel.
+    try {
+      set_job_response(response, context.backend.cancel_job(id));
+      return;
+    } catch (const ApiError& error) {
+      if (error.code() != ErrorCode::conflict || attempt > 0) throw;  // conflict: it finished meanwhile
+    }
+  }
+}
+
 void handle_cancel_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
   check_query_parameters(request, {});
   set_job_response(response, context.backend.cancel_job(checked_job_id(request)));
+}
+
+void handle_requeue_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
+  check_query_parameters(request, {});
+  set_job_response(response, context.backend.requeue_job(checked_job_id(request)));
 }
 
 }  // namespace dacrt::server

@@ -1,5 +1,6 @@
 #include "server/http/proto_json.h"
 
+#include <map>
 #include <set>
 #include <vector>
 
@@ -79,6 +80,21 @@ void check_value(const Json& value, const FieldDescriptor* field, const std::str
         refuse(path, "expected an enum name, got " + std::string(value.type_name()));
       }
       return;
+    case FieldDescriptor::CPPTYPE_UINT64:
+      // As a string (64-bit integers are strings in the mapping): plain decimal digits, as openapi.yaml's UInt64
+      // pattern says; protobuf alone would also take "007" or "+7". Protobuf checks the range.
+      if (value.is_string()) {
+        const std::string& text = value.get_ref<const std::string&>();
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || (text.size() > 1 && text[0] == '0')) {
+          refuse(path, "expected a decimal number without sign or leading zeros");
+        }
+        return;
+      }
+      if (!value.is_number_unsigned() && !value.is_number_integer()) {
+        refuse(path, "expected a whole number, got " + std::string(value.type_name()));
+      }
+      return;
     default:
       // Numbers: the mapping allows them as JSON numbers or as strings ("123", "NaN"); protobuf checks the range.
       if (!value.is_number() && !value.is_string()) {
@@ -92,12 +108,31 @@ void check_object(const Json& value, const Descriptor* type, const std::string& 
   if (!value.is_object()) {
     refuse(path, "expected a JSON object (" + type->name() + "), got " + std::string(value.type_name()));
   }
+  // The member already given of each oneof (Camera's index or pose), so that a second is refused in our words.
+  std::map<const google::protobuf::OneofDescriptor*, const FieldDescriptor*> oneof_members;
   for (const auto& [key, member] : value.items()) {
     const FieldDescriptor* field = field_by_json_key(type, key);
     if (!field) refuse(join_path(path, key), "unknown field of " + type->name());
     const std::string field_path = join_path(path, field->json_name());
-    if (member.is_null()) continue;  // proto3: null means the default
-    if (field->is_map()) continue;   // none in our schema; protobuf's own parser checks them
+    // proto3's mapping reads null as "the default"; the API documents no field as nullable, so it says so.
+    if (member.is_null()) refuse(field_path, "null is not allowed; leave the field out for its default");
+    if (const google::protobuf::OneofDescriptor* oneof = field->real_containing_oneof()) {
+      const auto [other, first] = oneof_members.emplace(oneof, field);
+      if (!first) {
+        refuse(path, "give " + other->second->json_name() + " or " + field->json_name() + ", not both");
+      }
+    }
+    if (field->is_map()) {
+      // An object of string keys; its values are checked as the map's value field.
+      if (!member.is_object()) refuse(field_path, "expected a JSON object, got " + std::string(member.type_name()));
+      const FieldDescriptor* map_value = field->message_type()->map_value();
+      for (const auto& map_member : member) {
+        // The path stops at the map: a key is the client's text, named by check_labels once it is checked.
+        if (map_member.is_null()) refuse(field_path, "null is not allowed as a value");
+        check_value(map_member, map_value, field_path);
+      }
+      continue;
+    }
     if (field->is_repeated()) {
       if (!member.is_array()) refuse(field_path, "expected an array, got " + std::string(member.type_name()));
       for (size_t i = 0; i < member.size(); ++i) check_value(member[i], field, field_path + "[" + std::to_string(i) + "]");

@@ -9,7 +9,8 @@
 
 namespace dacrt::server {
 
-void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known) {
+void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known,
+                            const std::set<std::string>& repeatable) {
   for (const auto& [name, value] : request.params) {
     if (!known.contains(name)) {
       std::string expected;
@@ -19,7 +20,7 @@ void check_query_parameters(const httplib::Request& request, const std::set<std:
                          (known.empty() ? " (this route takes none)" : " (this route takes " + expected + ")"),
                      name);
     }
-    if (request.get_param_value_count(name) > 1) {
+    if (!repeatable.contains(name) && request.get_param_value_count(name) > 1) {
       throw ApiError(ErrorCode::invalid_argument, "query parameter '" + name + "' given more than once", name);
     }
   }

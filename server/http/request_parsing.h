@@ -10,8 +10,10 @@
 
 namespace dacrt::server {
 
-/// Refuses (400, naming it) a query parameter not in `known` or one given twice.
-void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known);
+/// Refuses (400, naming it) a query parameter not in `known` or one given twice, unless it is in `repeatable`
+/// (which must be in `known` too).
+void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known,
+                            const std::set<std::string>& repeatable = {});
 
 /// The Content-Type without parameters, in lower case ("application/json; charset=utf-8" -> "application/json");
 /// empty when there is none.

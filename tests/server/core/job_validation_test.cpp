@@ -115,6 +115,28 @@ std::vector<BadField> bad_fields() {
       {"token control", [](v1::RenderJob& j) { j.set_client_token("a\nb"); }, E::invalid_argument, "clientToken"},
       {"token non-ascii", [](v1::RenderJob& j) { j.set_client_token("caf\xc3\xa9"); }, E::invalid_argument,
        "clientToken"},
+      {"name long", [](v1::RenderJob& j) { j.set_name(std::string(129, 'n')); }, E::invalid_argument, "name"},
+      {"name control", [](v1::RenderJob& j) { j.set_name("shot\t12"); }, E::invalid_argument, "name"},
+      {"name non-ascii", [](v1::RenderJob& j) { j.set_name("caf\xc3\xa9"); }, E::invalid_argument, "name"},
+      {"labels 17",
+       [](v1::RenderJob& j) {
+         for (int i = 0; i < 17; ++i) (*j.mutable_labels())["k" + std::to_string(i)] = "v";
+       },
+       E::invalid_argument, "labels"},
+      {"label key upper case", [](v1::RenderJob& j) { (*j.mutable_labels())["Shot"] = "1"; }, E::invalid_argument,
+       "labels"},
+      {"label key digit first", [](v1::RenderJob& j) { (*j.mutable_labels())["1shot"] = "1"; }, E::invalid_argument,
+       "labels"},
+      {"label key empty", [](v1::RenderJob& j) { (*j.mutable_labels())[""] = "1"; }, E::invalid_argument, "labels"},
+      {"label key 64", [](v1::RenderJob& j) { (*j.mutable_labels())[std::string(64, 'k')] = "1"; },
+       E::invalid_argument, "labels"},
+      {"label key dot", [](v1::RenderJob& j) { (*j.mutable_labels())["a.b"] = "1"; }, E::invalid_argument, "labels"},
+      {"label value long", [](v1::RenderJob& j) { (*j.mutable_labels())["shot"] = std::string(64, 'v'); },
+       E::invalid_argument, "labels.shot"},
+      {"label value control", [](v1::RenderJob& j) { (*j.mutable_labels())["shot"] = "a\nb"; }, E::invalid_argument,
+       "labels.shot"},
+      {"priority 101", [](v1::RenderJob& j) { j.set_priority(101); }, E::invalid_argument, "priority"},
+      {"priority -101", [](v1::RenderJob& j) { j.set_priority(-101); }, E::invalid_argument, "priority"},
   };
 }
 
@@ -148,6 +170,14 @@ TEST(BackendValidation, GoodEdgeValuesAreAccepted) {
       [](v1::RenderJob& j) { set_pose(j, 0, 1, 3.9, 0, 1, 0); },
       [](v1::RenderJob& j) { j.mutable_environment()->mutable_radiance()->set_y(1e6); },
       [](v1::RenderJob& j) { j.set_client_token(std::string(128, '~')); },
+      [](v1::RenderJob& j) { j.set_name(std::string(128, ' ')); },
+      [](v1::RenderJob& j) {
+        for (int i = 0; i < 16; ++i) (*j.mutable_labels())["k" + std::to_string(i)] = std::string(63, '~');
+      },
+      [](v1::RenderJob& j) { (*j.mutable_labels())["z" + std::string(62, '-')] = ""; },
+      [](v1::RenderJob& j) { (*j.mutable_labels())["a_1-b"] = "Shot 12 / take 3"; },
+      [](v1::RenderJob& j) { j.set_priority(100); },
+      [](v1::RenderJob& j) { j.set_priority(-100); },
   };
   for (size_t i = 0; i < good.size(); ++i) {
     v1::RenderJob spec = tiny_job();
@@ -211,6 +241,69 @@ TEST(JobValidation, LimitsComeFromTheConfig) {
   spec.set_threads(5);
   spec.set_width(16);
   EXPECT_EQ(api_error_of([&] { validate_job(spec, JobBounds{limits, 4}); }).field(), "threads");
+}
+
+// Issue 10's fuzzer finding: a field left out got a default above the server's own limit (bounces 4 on a server
+// with --max-bounces 2). Every default now obeys the limits.
+TEST(JobValidation, DefaultsObeyTheLimits) {
+  ServiceLimits limits;
+  limits.max_image_side = 64;
+  limits.max_bounces = 2;
+  limits.max_spp = 8;
+  limits.max_pixel_samples = 64 * 64 * 3;
+  v1::RenderJob spec;
+  spec.set_scene_id("cornell");
+  const v1::RenderJob filled = validate_job(spec, JobBounds{limits, 4});
+  EXPECT_EQ(filled.width(), 64);
+  EXPECT_EQ(filled.height(), 64);
+  EXPECT_EQ(filled.bounces(), 2);
+  EXPECT_EQ(filled.spp(), 3);  // min(16, max_spp 8) would be over max_pixel_samples at 64 x 64: as many as fit
+  EXPECT_EQ(filled.priority(), 0);
+  spec.set_width(8);
+  spec.set_height(8);
+  EXPECT_EQ(validate_job(spec, JobBounds{limits, 4}).spp(), 8);  // max_spp
+  limits.max_bounces = 0;
+  EXPECT_EQ(validate_job(spec, JobBounds{limits, 4}).bounces(), 0);
+  // The defaults of an unlimited server are job_defaults.h's.
+  const JobDefaults d = job_defaults(ServiceLimits{});
+  EXPECT_EQ(d.width, 512);
+  EXPECT_EQ(d.spp, 16);
+  EXPECT_EQ(d.bounces, 4);
+}
+
+TEST(JobValidation, ServerWhoseDefaultImageIsOverItsSampleLimitDoesNotStart) {
+  ServiceLimits limits;
+  limits.max_pixel_samples = 1000;  // 512 x 512 at 1 spp is 262144
+  EXPECT_NE(defaults_conflict(limits).find("--max-pixel-samples"), std::string::npos);
+  limits.max_image_side = 16;  // 16 x 16: fits
+  EXPECT_EQ(defaults_conflict(limits), "");
+  TemporaryFolder data;
+  ServiceConfig config = test_config(data.path());
+  config.limits.max_pixel_samples = 1000;
+  EXPECT_THROW({ Backend backend(config); }, std::invalid_argument);
+}
+
+TEST(JobValidation, MethodCatalogListsTheDefaultsThatApply) {
+  TemporaryFolder data;
+  ServiceConfig config = test_config(data.path());
+  config.limits.max_bounces = 2;
+  Backend backend(config);
+  const v1::ListMethodsResponse methods = backend.methods();
+  ASSERT_FALSE(methods.methods().empty());
+  bool seen = false;
+  for (const v1::MethodParameter& p : methods.methods(0).parameters()) {
+    if (p.name() != "bounces") continue;
+    seen = true;
+    EXPECT_EQ(p.default_value(), "2");
+    EXPECT_EQ(p.maximum(), "2");
+  }
+  EXPECT_TRUE(seen);
+  v1::RenderJob spec;
+  spec.set_scene_id("cornell");
+  spec.set_width(8);
+  spec.set_height(8);
+  spec.set_spp(1);
+  EXPECT_EQ(backend.submit_job(spec).job.spec().bounces(), 2);
 }
 
 }  // namespace

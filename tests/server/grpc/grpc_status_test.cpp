@@ -15,6 +15,7 @@ TEST(GrpcStatus, EveryErrorCodeMapsAsTheServiceDesignSays) {
       {ErrorCode::method_not_allowed, grpc::StatusCode::UNIMPLEMENTED},
       {ErrorCode::conflict, grpc::StatusCode::ALREADY_EXISTS},
       {ErrorCode::not_ready, grpc::StatusCode::FAILED_PRECONDITION},
+      {ErrorCode::failed_precondition, grpc::StatusCode::FAILED_PRECONDITION},
       {ErrorCode::payload_too_large, grpc::StatusCode::RESOURCE_EXHAUSTED},
       {ErrorCode::unsupported_media, grpc::StatusCode::INVALID_ARGUMENT},
       {ErrorCode::resource_exhausted, grpc::StatusCode::RESOURCE_EXHAUSTED},

@@ -24,7 +24,7 @@ TEST(HttpAuth, TokenIsNeededOnEveryRouteButHealthz) {
       {"GET", "/v1/jobs"},   {"GET", job},                  {"DELETE", job},
       {"GET", job + "/image.exr"}, {"GET", job + "/stats.json"}, {"GET", job + "/preview.png"},
       {"GET", job + "/events"}, {"GET", "/v1/methods"}, {"GET", "/metrics"}, {"GET", "/no/such/route"},
-      {"PUT", "/v1/jobs"}};
+      {"PUT", "/v1/jobs"}, {"POST", job + ":cancel"}, {"POST", job + ":requeue"}, {"TRACE", "/v1/jobs"}};
   for (const auto& [method, path] : routes) {
     const HttpReply reply = anonymous.send(method, path);
     EXPECT_TRUE(is_error(reply, 401, "unauthenticated", "")) << method << " " << path;
@@ -45,6 +45,16 @@ TEST(HttpAuth, TokenIsNeededOnEveryRouteButHealthz) {
 
   const HttpReply health = anonymous.get("/healthz");
   EXPECT_EQ(health.status, 200) << health;
+  // /healthz needs no token for any method: a method it does not take is 405 with Allow, not 401 (issue 10's
+  // fuzzer). QUERY is unknown to httplib, TRACE known; both are answered alike, with or without a token.
+  for (const std::string method : {"TRACE", "QUERY", "POST"}) {
+    for (const std::string& authorization : {std::string(), "Authorization: Bearer " + kToken + "\r\n"}) {
+      const HttpReply reply = raw_request(
+          server.http_port(), method + " /healthz HTTP/1.1\r\nHost: x\r\n" + authorization + "Content-Length: 0\r\n\r\n");
+      EXPECT_TRUE(is_error(reply, 405, "method_not_allowed", "")) << method << " " << authorization << reply;
+      EXPECT_EQ(reply.header("Allow"), "GET") << method;
+    }
+  }
 
   HttpTestClient authorized(server.http_port(), kToken);
   EXPECT_EQ(authorized.get("/v1/scenes").status, 200);

@@ -247,7 +247,7 @@ TEST_F(HttpEndpoints, RunningJobIsCancellingAtOnceThenCancelledAndItsFilesAreNot
   for (const Json& change : done["history"]) states.push_back(change["state"]);
   EXPECT_EQ(states, (std::vector<std::string>{"JOB_STATE_QUEUED", "JOB_STATE_RUNNING", "JOB_STATE_CANCELLING",
                                               "JOB_STATE_CANCELLED"}));
-  EXPECT_TRUE(is_error(http.del("/v1/jobs/" + id), 409, "conflict"));
+  EXPECT_TRUE(is_error(http.send("POST", "/v1/jobs/" + id + ":cancel"), 409, "conflict"));
   EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/image.exr"), 409, "not_ready"));
 }
 

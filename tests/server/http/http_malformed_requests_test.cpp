@@ -123,6 +123,14 @@ void add_wrong_types(std::vector<BadRequest>& cases) {
                             "environment.radiance.y"}) {
     add(field, {true, Json::array(), Json::object(), "abc"}, base);
   }
+  add("name", {5, true, Json::array(), Json::object(), 1.5}, base);
+  add("priority", not_integers, base);
+  add("labels", {1, "x", Json::array(), true, Json({{"shot", 5}}), Json({{"shot", Json::object()}})}, base);
+  // Not one field's type but the oneof: both members of camera (the message is the API's, not protobuf's).
+  cases.push_back(job_body("camera with index and pose", with(base, "camera.index", 0).dump(), "camera"));
+  for (const char* field : {"width", "seed", "camera", "camera.pose.eye", "environment.radiance.z", "name"}) {
+    cases.push_back(job_body("null " + std::string(field), with(base, field, nullptr).dump(), field));
+  }
 }
 
 void add_out_of_range(std::vector<BadRequest>& cases) {
@@ -139,7 +147,7 @@ void add_out_of_range(std::vector<BadRequest>& cases) {
   add("spp", {0, -1, 65537, 1e9}, base);
   add("bounces", {-1, 33, 1000000}, base);
   add("threads", {-1, 100000}, base);
-  add("seed", {-1, "18446744073709551616", 1e30, "-5"}, base);
+  add("seed", {-1, "18446744073709551616", 1e30, "-5", "007", "+7", " 7", ""}, base);
   add("camera.index", {-1, -2147483648LL}, without_pose(base));
   add("camera.index", {1, 1000}, without_pose(base), 404, "not_found");  // the Cornell box has one camera
   add("method", {"foo", "naive", "", "OURS", "afra ", "embree2", "../ours", "afra,ours"}, base);
@@ -150,6 +158,11 @@ void add_out_of_range(std::vector<BadRequest>& cases) {
   add("camera.pose.fovYDegrees", {180, -10, 1e308, "NaN", "-Infinity"}, base);
   add("environment.radiance.x", {-1, 1e7, "NaN", "Infinity", "-Infinity"}, base);
   add("camera.pose.eye.x", {"NaN", "Infinity", 1e300}, base);
+  add("name", {std::string(129, 'n'), "line\nbreak"}, base);
+  add("priority", {101, -101, 2147483648LL}, base);
+  add("labels", {Json({{"Shot", "1"}}), Json({{"1st", "1"}}), Json({{"", "1"}}), Json({{std::string(64, 'k'), "1"}})},
+      base);
+  add("labels.shot", {Json(std::string(64, 'v')), Json("a\tb")}, with(base, "labels", Json::object()));
   cases.push_back(job_body("eye equals target",
                            with(base, "camera.pose.target", base["camera"]["pose"]["eye"]).dump(), "camera.pose.target"));
   cases.push_back(job_body("up parallel to the view",
@@ -474,8 +487,16 @@ void add_oversize_and_broken_http(std::vector<BadRequest>& cases) {
   cases.push_back(raw("request target of 9000 bytes", "GET /v1/jobs?limit=" + std::string(9000, '1') +
                                                           " HTTP/1.1\r\nHost: x\r\n\r\n",
                       414, "invalid_argument"));
-  cases.push_back(raw("unknown HTTP method", "FOO /v1/jobs HTTP/1.1\r\nHost: x\r\n\r\n", 400, "invalid_argument"));
-  cases.push_back(raw("lower-case HTTP method", "get /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 400, "invalid_argument"));
+  // A well-formed method the server does not implement, on a path it has: 405 with Allow (issue 10's fuzzer sent
+  // QUERY); on a path it does not have, the request line stays malformed to httplib.
+  cases.push_back(raw("unknown HTTP method", "FOO /v1/jobs HTTP/1.1\r\nHost: x\r\n\r\n", 405, "method_not_allowed"));
+  cases.push_back(raw("QUERY method", "QUERY /v1/jobs/" + kZeroJobId + " HTTP/1.1\r\nHost: x\r\n\r\n", 405,
+                      "method_not_allowed"));
+  cases.push_back(raw("lower-case HTTP method", "get /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 405, "method_not_allowed"));
+  cases.push_back(raw("unknown HTTP method on an unknown path", "FOO /nowhere HTTP/1.1\r\nHost: x\r\n\r\n", 400,
+                      "invalid_argument"));
+  cases.push_back(raw("HTTP method with a bad character", "GE\"T /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 400,
+                      "invalid_argument"));
   cases.push_back(raw("request line of garbage", "GARBAGE\r\n\r\n", 400, "invalid_argument"));
   cases.push_back(raw("request line without a version", "GET /healthz\r\n\r\n", 400, "invalid_argument"));
   cases.push_back(raw("target that is not a path", "GET healthz HTTP/1.1\r\nHost: x\r\n\r\n", 404, "not_found"));

@@ -123,7 +123,7 @@ TEST(HttpRestart, SigtermWhileAJobIsCancellingLeavesItCancelledAndNotRunAgain) {
   ASSERT_TRUE(next.is_object());
   EXPECT_EQ(wait_until_final(http, next["id"])["state"], "JOB_STATE_SUCCEEDED");
   EXPECT_EQ(http.get("/v1/jobs/" + id).json(), job);
-  EXPECT_TRUE(is_error(http.del("/v1/jobs/" + id), 409, "conflict"));
+  EXPECT_TRUE(is_error(http.send("POST", "/v1/jobs/" + id + ":cancel"), 409, "conflict"));
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ TEST(ServerCommandLine, HelpListsTheOptions) {
   const CommandResult help = run_server_binary("--help");
   EXPECT_EQ(help.exit_status, 0) << help.output;
   for (const char* option : {"--listen", "--grpc-listen", "--data-dir", "--token", "--workers", "--max-upload-mb",
-                             "--max-queued-jobs", "--request-timeout", "DACRT_SERVER_TOKEN"}) {
+                             "--max-queued-jobs", "--request-timeout", "--keep-finished-jobs", "--keep-days",
+                             "DACRT_SERVER_TOKEN"}) {
     EXPECT_NE(help.output.find(option), std::string::npos) << option;
   }
 }
@@ -55,6 +56,12 @@ TEST(ServerCommandLine, BadArgumentsAreNamedAndExitWithStatus2) {
       {data + " --max-pixel-samples 0", "--max-pixel-samples"},
       {data + " --max-bounces 65", "--max-bounces"},
       {data + " --request-timeout 0", "--request-timeout"},
+      {data + " --keep-finished-jobs -1", "--keep-finished-jobs"},
+      {data + " --keep-finished-jobs some", "--keep-finished-jobs"},
+      {data + " --keep-days 36501", "--keep-days"},
+      {data + " --keep-days", "--keep-days"},
+      // The default image (512 x 512 at 1 spp) over the sample limit: a default the server would refuse.
+      {data + " --max-pixel-samples 1000", "--max-pixel-samples"},
       {data + " --token ''", "--token"},
       {data + " --token 'has space'", "--token"},
       {data + " --bogus", "--bogus"},
