@@ -33,9 +33,7 @@ v1::JobState parse_state(const std::string& text) {
 /// Each ?label=key=value into `labels`, checked as a job's labels are (the error names the parameter "label").
 void add_label_filters(const httplib::Request& request, v1::ListJobsRequest& list) {
   auto& labels = *list.mutable_labels();
-  const size_t count = request.get_param_value_count("label");
-  for (size_t i = 0; i < count; ++i) {
-    const std::string text = request.get_param_value("label", i);
+  for (const std::string& text : query_values(request, "label")) {
     const size_t equals = text.find('=');
     if (equals == std::string::npos) {
       throw ApiError(ErrorCode::invalid_argument,
@@ -93,7 +91,9 @@ void handle_list_jobs(HttpContext& context, const httplib::Request& request, htt
     list.set_page_size(int(integer_parameter("pageSize", request.get_param_value("pageSize"), 0, 1000)));
   }
   if (request.has_param("pageToken")) list.set_page_token(request.get_param_value("pageToken"));
-  if (request.has_param("name")) list.set_name(request.get_param_value("name"));
+  if (const std::vector<std::string> names = query_values(request, "name"); !names.empty()) {
+    list.set_name(names.front());  // as sent, '=' included (check_query_parameters allows it once)
+  }
   add_label_filters(request, list);
   response.set_content(to_json(context.backend.list_job_page(list)), "application/json");
 }

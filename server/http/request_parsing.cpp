@@ -80,6 +80,27 @@ std::string checked_scene_id(const httplib::Request& request) {
   return id;
 }
 
+std::vector<std::string> query_values(const httplib::Request& request, const std::string& name) {
+  std::vector<std::string> values;
+  const size_t question = request.target.find('?');
+  if (question == std::string::npos) return values;
+  const std::string query = request.target.substr(question + 1);
+  size_t start = 0;
+  while (start <= query.size()) {
+    size_t end = query.find('&', start);
+    if (end == std::string::npos) end = query.size();
+    const std::string piece = query.substr(start, end - start);
+    const size_t equals = piece.find('=');
+    const std::string key = httplib::detail::decode_url(piece.substr(0, equals), true);
+    if (key == name) {
+      values.push_back(equals == std::string::npos ? std::string()
+                                                   : httplib::detail::decode_url(piece.substr(equals + 1), true));
+    }
+    start = end + 1;
+  }
+  return values;
+}
+
 int64_t integer_parameter(const std::string& name, const std::string& text, int64_t lo, int64_t hi) {
   int64_t value = 0;
   const char* end = text.data() + text.size();

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <httplib.h>
 
@@ -31,6 +32,11 @@ std::string read_body(const httplib::ContentReader& reader, uint64_t limit);
 /// from anything else).
 std::string checked_job_id(const httplib::Request& request);
 std::string checked_scene_id(const httplib::Request& request);
+
+/// Every value of the query parameter `name`, percent-decoded, in order, read from the request target itself:
+/// httplib keeps only what follows a value's last '=' ("label=show=tide" would be "tide"), and a value may hold
+/// '=' (label filters are key=value).
+std::vector<std::string> query_values(const httplib::Request& request, const std::string& name);
 
 /// A parameter that must be a whole number in [lo, hi] (400 naming it otherwise).
 int64_t integer_parameter(const std::string& name, const std::string& text, int64_t lo, int64_t hi);

@@ -50,7 +50,9 @@ TEST_F(HttpJobManagement, DeleteOfAFinishedJobRemovesItAndItsFiles) {
   EXPECT_TRUE(is_error(http.get(job_path(job)), 404, "not_found"));
   EXPECT_TRUE(is_error(http.get(job_path(job) + "/image.exr"), 404, "not_found"));
   EXPECT_TRUE(is_error(http.del(job_path(job)), 404, "not_found"));
-  for (const Json& listed : http.get("/v1/jobs?pageSize=1000").json()["jobs"]) EXPECT_NE(listed["id"], job["id"]);
+  const Json listed = http.get("/v1/jobs?pageSize=1000").json()["jobs"];
+  ASSERT_TRUE(listed.is_array());
+  for (const Json& other : listed) EXPECT_NE(other["id"], job["id"]);
 }
 
 TEST_F(HttpJobManagement, CancelIsAPostAndDeleteOfAnUnfinishedJobStillCancelsIt) {
@@ -123,11 +125,14 @@ TEST_F(HttpJobManagement, NamesAndLabelsAreFilteredOn) {
     const HttpReply reply = http.get("/v1/jobs?" + query);
     EXPECT_EQ(reply.status, 200) << query << ": " << reply;
     std::set<std::string> found;
-    for (const Json& job : reply.json()["jobs"]) found.insert(job["id"]);
+    const Json jobs = reply.json()["jobs"];  // a copy: a range over a member of a temporary would dangle
+    for (const Json& job : jobs) found.insert(job["id"]);
     return found;
   };
   const std::string ia = a["id"], ib = b["id"], ic = c["id"];
   EXPECT_EQ(ids("label=show=tide"), (std::set{ia, ib, ic}));
+  EXPECT_EQ(ids("label=show%3Dtide"), (std::set{ia, ib, ic}));  // as URL encoders write the inner '='
+  EXPECT_EQ(ids("label=seq%3D010&name=turn%74able"), std::set{ia});
   EXPECT_EQ(ids("label=show=tide&label=seq=020"), (std::set{ib, ic}));
   EXPECT_EQ(ids("label=seq=020&name=lookdev"), std::set{ic});
   EXPECT_EQ(ids("name=turntable"), (std::set{ia, ib}));
@@ -150,7 +155,8 @@ TEST_F(HttpJobManagement, NamesAndLabelsAreFilteredOn) {
 TEST_F(HttpJobManagement, PagesListEveryJobOnceWhileJobsAreSubmitted) {
   HttpTestClient http = client();
   std::set<std::string> before;
-  for (const Json& job : http.get("/v1/jobs?pageSize=1000").json()["jobs"]) before.insert(job["id"]);
+  const Json existing = http.get("/v1/jobs?pageSize=1000").json()["jobs"];
+  for (const Json& job : existing) before.insert(job["id"]);
   for (int i = 0; i < 7; ++i) {
     Json spec = tiny_job();
     spec["labels"] = {{"batch", "paging"}};
@@ -199,12 +205,17 @@ TEST(HttpJobDefaults, DefaultsObeyTheServersLimitsAndMethodsSayTheSame) {
   EXPECT_EQ(job["spec"]["bounces"], 2);
   EXPECT_TRUE(is_error(http.post_json("/v1/jobs", {{"sceneId", "cornell"}, {"bounces", 4}}), 400, "invalid_argument",
                        "bounces"));
-  for (const Json& method : http.get("/v1/methods").json()["methods"]) {
+  const Json methods = http.get("/v1/methods").json()["methods"];
+  ASSERT_EQ(methods.size(), 3u);
+  for (const Json& method : methods) {
+    int seen = 0;
     for (const Json& parameter : method["parameters"]) {
       if (parameter["name"] != "bounces") continue;
+      ++seen;
       EXPECT_EQ(parameter["defaultValue"], "2");
       EXPECT_EQ(parameter["maximum"], "2");
     }
+    EXPECT_EQ(seen, 1);
   }
   wait_until_final(http, job["id"]);
 }
