@@ -193,7 +193,7 @@ paths:
           in: query
           required: false
           deprecated: true
-          description: pageSize's former name (for one release); not together with pageSize
+          description: pageSize's former name (for one release), used when pageSize is not given (or 0)
           schema: {type: integer, minimum: 0, maximum: 1000}
       responses:
         '200':
@@ -613,7 +613,10 @@ components:
       additionalProperties: false
       required: [sceneId]
       properties:
-        sceneId: {type: string}
+        sceneId:
+          type: string
+          description: an uploaded scene's id (64 lowercase hex digits) or the built-in cornell
+          pattern: '^([0-9a-f]{64}|cornell)$'
         width: {type: integer, format: int32, minimum: 1, maximum: 8192, default: 512}
         height: {type: integer, format: int32, minimum: 1, maximum: 8192, default: 512}
         spp: {type: integer, format: int32, minimum: 1, maximum: 65536, default: 16}

@@ -72,10 +72,9 @@ JobListing checked_listing(const v1::ListJobsRequest& request) {
     refuse("state", std::to_string(int(request.state())) + " is not a job state");
   }
   listing.state = request.state();
-  if (request.limit() != 0 && request.page_size() != 0) {
-    refuse("limit", "is the former name of pageSize; give one of them");
-  }
-  const bool by_limit = request.limit() != 0;
+  // limit, page_size's former name, counts only without page_size (an old client's limit beside a new
+  // client's page_size: the new name wins).
+  const bool by_limit = request.page_size() == 0 && request.limit() != 0;
   const int size = by_limit ? request.limit() : request.page_size();
   const char* size_field = by_limit ? "limit" : "pageSize";
   if (size < 0 || size > kMaxJobPageSize) {

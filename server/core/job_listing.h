@@ -37,7 +37,7 @@ struct JobListing {
 };
 
 /// Checks every field of `request` (ApiError(invalid_argument) naming it: state, pageSize, limit, pageToken, name,
-/// labels) and returns it as a JobListing. `limit`, page_size's former name, is taken in its place.
+/// labels) and returns it as a JobListing. `limit`, page_size's former name, is taken when page_size is 0.
 JobListing checked_listing(const v1::ListJobsRequest& request);
 
 /// Whether `job` passes the listing's filters (state, name, labels); the page position is the caller's.

@@ -69,7 +69,9 @@ JobStore::Recovered JobStore::recover() {
   // Queue order: when each entered the queue (queued_at has microseconds; records of older versions have only
   // created_at); the id breaks ties so that every start orders them alike. The queue then puts higher
   // priorities first.
-  const auto queued_at = [](const v1::Job& job) { return job.queued_at().empty() ? job.created_at() : job.queued_at(); };
+  const auto queued_at = [](const v1::Job& job) {
+    return job.queued_at().empty() ? job.created_at() : job.queued_at();
+  };
   std::sort(found.begin(), found.end(), [&](const auto& a, const auto& b) {
     if (queued_at(a->job) != queued_at(b->job)) return queued_at(a->job) < queued_at(b->job);
     return a->job.id() < b->job.id();

@@ -164,12 +164,11 @@ TEST(BackendJobListing, BadPagingIsRefusedNamingTheField) {
   EXPECT_EQ(field_of(request), "pageSize");
   request.set_page_size(-1);
   EXPECT_EQ(field_of(request), "pageSize");
-  request.set_page_size(5);
-  request.set_limit(5);
-  EXPECT_EQ(field_of(request), "limit");  // the former name and the new one, together
   request.clear_page_size();
-  request.set_limit(2000);
+  request.set_limit(2000);  // the former name of pageSize, with its bounds
   EXPECT_EQ(field_of(request), "limit");
+  request.set_page_size(5);  // the new name wins: the old one is not looked at
+  EXPECT_NO_THROW(backend.list_job_page(request));
 }
 
 }  // namespace

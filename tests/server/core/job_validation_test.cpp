@@ -120,7 +120,7 @@ std::vector<BadField> bad_fields() {
       {"name non-ascii", [](v1::RenderJob& j) { j.set_name("caf\xc3\xa9"); }, E::invalid_argument, "name"},
       {"labels 17",
        [](v1::RenderJob& j) {
-         for (int i = 0; i < 17; ++i) (*j.mutable_labels())["k" + std::to_string(i)] = "v";
+         for (int i = 0; i < 17; ++i) j.mutable_labels()->insert({std::string(1, char('a' + i)), std::string(1, 'v')});
        },
        E::invalid_argument, "labels"},
       {"label key upper case", [](v1::RenderJob& j) { (*j.mutable_labels())["Shot"] = "1"; }, E::invalid_argument,
@@ -172,7 +172,9 @@ TEST(BackendValidation, GoodEdgeValuesAreAccepted) {
       [](v1::RenderJob& j) { j.set_client_token(std::string(128, '~')); },
       [](v1::RenderJob& j) { j.set_name(std::string(128, ' ')); },
       [](v1::RenderJob& j) {
-        for (int i = 0; i < 16; ++i) (*j.mutable_labels())["k" + std::to_string(i)] = std::string(63, '~');
+        for (int i = 0; i < 16; ++i) {
+          (*j.mutable_labels())[std::string(1, char('a' + i))] = std::string(63, '~');
+        }
       },
       [](v1::RenderJob& j) { (*j.mutable_labels())["z" + std::string(62, '-')] = ""; },
       [](v1::RenderJob& j) { (*j.mutable_labels())["a_1-b"] = "Shot 12 / take 3"; },

@@ -49,8 +49,9 @@ TEST(HttpAuth, TokenIsNeededOnEveryRouteButHealthz) {
   // fuzzer). QUERY is unknown to httplib, TRACE known; both are answered alike, with or without a token.
   for (const std::string method : {"TRACE", "QUERY", "POST"}) {
     for (const std::string& authorization : {std::string(), "Authorization: Bearer " + kToken + "\r\n"}) {
-      const HttpReply reply = raw_request(
-          server.http_port(), method + " /healthz HTTP/1.1\r\nHost: x\r\n" + authorization + "Content-Length: 0\r\n\r\n");
+      const std::string request =
+          method + " /healthz HTTP/1.1\r\nHost: x\r\n" + authorization + "Content-Length: 0\r\n\r\n";
+      const HttpReply reply = raw_request(server.http_port(), request);
       EXPECT_TRUE(is_error(reply, 405, "method_not_allowed", "")) << method << " " << authorization << reply;
       EXPECT_EQ(reply.header("Allow"), "GET") << method;
     }

@@ -182,7 +182,8 @@ TEST_F(HttpJobManagement, PagesListEveryJobOnceWhileJobsAreSubmitted) {
   // A filter and the pages together; the default page is 50 jobs.
   const Json filtered = http.get("/v1/jobs?label=batch=paging&pageSize=5").json();
   EXPECT_EQ(filtered["jobs"].size(), 5u);
-  const Json rest = http.get("/v1/jobs?label=batch=paging&pageToken=" + filtered["nextPageToken"].get<std::string>()).json();
+  const std::string token = filtered["nextPageToken"];
+  const Json rest = http.get("/v1/jobs?label=batch=paging&pageToken=" + token).json();
   EXPECT_EQ(rest["jobs"].size(), 2u);
   EXPECT_EQ(rest["nextPageToken"], "");
 
@@ -192,7 +193,9 @@ TEST_F(HttpJobManagement, PagesListEveryJobOnceWhileJobsAreSubmitted) {
   for (const std::string& query : {std::string("pageSize=1001"), std::string("pageSize=-1"), std::string("pageSize=x")}) {
     EXPECT_TRUE(is_error(http.get("/v1/jobs?" + query), 400, "invalid_argument", "pageSize")) << query;
   }
-  EXPECT_TRUE(is_error(http.get("/v1/jobs?pageSize=2&limit=2"), 400, "invalid_argument", "limit"));
+  // limit, pageSize's former name: used alone, ignored beside pageSize.
+  EXPECT_EQ(http.get("/v1/jobs?limit=2").json()["jobs"].size(), 2u);
+  EXPECT_EQ(http.get("/v1/jobs?pageSize=3&limit=2").json()["jobs"].size(), 3u);
   for (const std::string& id : before) wait_until_final(http, id);
 }
 
