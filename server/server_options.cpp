@@ -74,6 +74,10 @@ void add_options(CLI::App& app, ServerOptions& o, RawArguments& raw) {
   add_integer(app, "--max-bounces", limits.max_bounces, 0, 64, "N", "largest bounces of a job");
   add_integer(app, "--request-timeout", limits.request_timeout_seconds, 1, 3600, "S",
               "seconds to read a request or write a response");
+  add_integer(app, "--keep-finished-jobs", o.config.keep_finished_jobs, 0, 100'000'000, "N",
+              "keep the newest N finished jobs, remove older ones with their files (0: all)");
+  add_integer(app, "--keep-days", o.config.keep_days, 0, 36500, "D",
+              "remove finished jobs D days after they finished (0: never)");
 }
 
 }  // namespace

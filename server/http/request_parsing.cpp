@@ -9,7 +9,8 @@
 
 namespace dacrt::server {
 
-void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known) {
+void check_query_parameters(const httplib::Request& request, const std::set<std::string>& known,
+                            const std::set<std::string>& repeatable) {
   for (const auto& [name, value] : request.params) {
     if (!known.contains(name)) {
       std::string expected;
@@ -19,7 +20,7 @@ void check_query_parameters(const httplib::Request& request, const std::set<std:
                          (known.empty() ? " (this route takes none)" : " (this route takes " + expected + ")"),
                      name);
     }
-    if (request.get_param_value_count(name) > 1) {
+    if (!repeatable.contains(name) && request.get_param_value_count(name) > 1) {
       throw ApiError(ErrorCode::invalid_argument, "query parameter '" + name + "' given more than once", name);
     }
   }
@@ -77,6 +78,27 @@ std::string checked_scene_id(const httplib::Request& request) {
                                              ": scene ids are 64 lowercase hexadecimal digits or a built-in name");
   }
   return id;
+}
+
+std::vector<std::string> query_values(const httplib::Request& request, const std::string& name) {
+  std::vector<std::string> values;
+  const size_t question = request.target.find('?');
+  if (question == std::string::npos) return values;
+  const std::string query = request.target.substr(question + 1);
+  size_t start = 0;
+  while (start <= query.size()) {
+    size_t end = query.find('&', start);
+    if (end == std::string::npos) end = query.size();
+    const std::string piece = query.substr(start, end - start);
+    const size_t equals = piece.find('=');
+    const std::string key = httplib::detail::decode_url(piece.substr(0, equals), true);
+    if (key == name) {
+      values.push_back(equals == std::string::npos ? std::string()
+                                                   : httplib::detail::decode_url(piece.substr(equals + 1), true));
+    }
+    start = end + 1;
+  }
+  return values;
 }
 
 int64_t integer_parameter(const std::string& name, const std::string& text, int64_t lo, int64_t hi) {
