@@ -634,6 +634,11 @@ components:
       additionalProperties: false
       properties:
         radiance: {$ref: '#/components/schemas/Radiance'}
+        auto:
+          type: boolean
+          description: >-
+            true: where nothing in the scene emits light, a constant white sky of radiance 1 (the Job's warnings
+            say so); elsewhere nothing. Refused (400) together with a non-zero radiance.
     RenderJob:
       type: object
       additionalProperties: false
@@ -701,6 +706,11 @@ components:
         fraction: {type: number, format: double, minimum: 0, maximum: 1}
         phase: {type: string, enum: [queued, load, build, trace, shade, write, done]}
         bounce: {type: integer, format: int32}
+        etaSeconds:
+          type: number
+          format: double
+          minimum: 0
+          description: seconds left by the renderer's estimate; absent until it has timed a first phase, 0 when done
     Timings:
       type: object
       properties:
@@ -739,6 +749,12 @@ components:
           type: string
           format: date-time
           description: when it last entered the queue (its submission, or a requeue)
+        warnings:
+          type: array
+          items: {type: string}
+          description: >-
+            what the user should know about the image: that it is black because nothing in the scene emits
+            light and the environment is black, or that environment.auto lit it
     ListJobsResponse:
       type: object
       properties:

@@ -29,7 +29,8 @@ class ProgressPublisher {
  public:
   ProgressPublisher(JobStore& jobs, const std::string& id) : jobs_(jobs), id_(id) {}
 
-  void publish(double fraction, const std::string& phase, int bounce) {
+  /// eta_seconds < 0: none known.
+  void publish(double fraction, const std::string& phase, int bounce, double eta_seconds = -1.0) {
     fraction_ = std::clamp(std::max(fraction_, fraction), 0.0, 1.0);
     jobs_.update(
         id_,
@@ -37,10 +38,16 @@ class ProgressPublisher {
           if (e.job.state() != v1::JOB_STATE_RUNNING) return false;
           v1::JobProgress& p = *e.job.mutable_progress();
           // A version is a change: watchers are sent every version, so a repeat would be sent as news.
-          if (p.fraction() == fraction_ && p.phase() == phase && p.bounce() == bounce) return false;
+          const bool same_eta = eta_seconds < 0 ? !p.has_eta_seconds() : p.eta_seconds() == eta_seconds;
+          if (p.fraction() == fraction_ && p.phase() == phase && p.bounce() == bounce && same_eta) return false;
           p.set_fraction(fraction_);
           p.set_phase(phase);
           p.set_bounce(bounce);
+          if (eta_seconds < 0) {
+            p.clear_eta_seconds();
+          } else {
+            p.set_eta_seconds(eta_seconds);
+          }
           return true;
         },
         JobStore::Durability::memory_only);
@@ -179,7 +186,9 @@ void JobRunner::run(const std::string& id, int worker_number) {
     if (max_paths_per_wave_ > 0) settings.max_paths_per_wave = max_paths_per_wave_;
     const RenderResult result = render(*scene.scene, settings, [&](const RenderProgress& p) {
       // render()'s own "done" is our "write"; the job is done when its files are.
-      if (p.phase != "done") progress.publish(kRenderStart + (kRenderEnd - kRenderStart) * p.fraction, p.phase, p.bounce);
+      if (p.phase != "done") {
+        progress.publish(kRenderStart + (kRenderEnd - kRenderStart) * p.fraction, p.phase, p.bounce, p.eta_seconds);
+      }
       return !control->stop.load();
     });
     const RenderStatistics& st = result.statistics;
@@ -201,6 +210,9 @@ void JobRunner::run(const std::string& id, int worker_number) {
                  record_timings(job);
                  fill_statistics(*job.mutable_statistics(), st);
                  job.mutable_progress()->set_fraction(1.0);
+                 job.mutable_progress()->set_eta_seconds(0.0);
+                 job.clear_warnings();
+                 for (const std::string& warning : st.warnings) job.add_warnings(warning);
                });
     if (!succeeded) finish_cancelled();
   } catch (const RenderCancelled&) {

@@ -200,6 +200,12 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
     case v1::Camera::KIND_NOT_SET: break;
   }
   check_radiance(job.environment().radiance());
+  if (job.environment().auto_()) {
+    const v1::Vec3& r = job.environment().radiance();
+    if (r.x() != 0.0 || r.y() != 0.0 || r.z() != 0.0) {
+      refuse("environment.auto", "give environment.radiance or environment.auto, not both");
+    }
+  }
   check_client_token(job.client_token());
   check_job_name(job.name(), "name");
   check_labels(job.labels(), "labels");
@@ -239,6 +245,7 @@ RenderSettings render_settings_for(const v1::RenderJob& filled, int threads_per_
   }
   const v1::Vec3& r = filled.environment().radiance();
   s.environment = Vec3f{float(r.x()), float(r.y()), float(r.z())};
+  s.environment_auto = filled.environment().auto_();
   s.aovs = filled.aovs();
   return s;
 }

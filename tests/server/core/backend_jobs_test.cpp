@@ -10,8 +10,11 @@
 #include <set>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/server/core/backend_fixture.h"
 #include "tests/server/support/stalled_scene.h"
+#include "tests/server/support/test_gltf.h"
 
 namespace dacrt::server::testing {
 namespace {
@@ -37,6 +40,8 @@ TEST(BackendJobs, CornellJobRunsToItsFiles) {
   EXPECT_EQ(job.attempts(), 1u);
   EXPECT_DOUBLE_EQ(job.progress().fraction(), 1.0);
   EXPECT_EQ(job.progress().phase(), "done");
+  EXPECT_EQ(job.progress().eta_seconds(), 0.0);
+  EXPECT_TRUE(job.warnings().empty()) << "the Cornell box has its light";
   EXPECT_GT(job.statistics().rays(), 32u * 32u);  // at least the camera rays
   EXPECT_GT(job.statistics().waves(), 0u);
   EXPECT_FALSE(job.statistics().effects().empty());
@@ -57,6 +62,35 @@ TEST(BackendJobs, CornellJobRunsToItsFiles) {
   const v1::Statistics statistics = backend.statistics(job.id());
   EXPECT_EQ(statistics.rays(), job.statistics().rays());
   EXPECT_NE(statistics.report_json().find("\"rays\""), std::string::npos);
+}
+
+/// The test scene without its point light: nothing in it emits.
+UploadResult upload_unlit_scene(Backend& backend) {
+  std::string bin;
+  nlohmann::json doc = nlohmann::json::parse(make_test_gltf("unlit.bin", &bin));
+  doc.erase("extensionsUsed");
+  doc.erase("extensions");
+  for (nlohmann::json& node : doc["nodes"]) node.erase("extensions");
+  return backend.upload_scene({{"unlit.gltf", doc.dump()}, {"unlit.bin", bin}});
+}
+
+TEST(BackendJobs, UnlitScenesWarnAndEnvironmentAutoLightsThem) {
+  TemporaryFolder data;
+  Backend backend(test_config(data.path()));
+  const std::string scene = upload_unlit_scene(backend).scene.id();
+  const v1::Job dark = wait_until_final(backend, backend.submit_job(tiny_job(scene)).job.id());
+  ASSERT_EQ(dark.state(), v1::JOB_STATE_SUCCEEDED) << dark.error();
+  ASSERT_EQ(dark.warnings_size(), 1);
+  EXPECT_NE(dark.warnings(0).find("nothing in the scene emits light and the environment is black"),
+            std::string::npos) << dark.warnings(0);
+  v1::RenderJob sky = tiny_job(scene);
+  sky.mutable_environment()->set_auto_(true);
+  const v1::Job lit = wait_until_final(backend, backend.submit_job(sky).job.id());
+  ASSERT_EQ(lit.state(), v1::JOB_STATE_SUCCEEDED) << lit.error();
+  ASSERT_EQ(lit.warnings_size(), 1);
+  EXPECT_NE(lit.warnings(0).find("lit by a constant white environment"), std::string::npos) << lit.warnings(0);
+  EXPECT_TRUE(lit.spec().environment().auto_());
+  EXPECT_NE(backend.statistics(lit.id()).report_json().find("\"lit_by_auto_environment\": true"), std::string::npos);
 }
 
 TEST(BackendJobs, DefaultsAreFilledIn) {
@@ -94,6 +128,11 @@ TEST(BackendJobs, ProgressMovesAndNeverGoesBack) {
     if (snapshot.job.state() == v1::JOB_STATE_RUNNING) {
       phases.insert(snapshot.job.progress().phase());
       fractions.push_back(snapshot.job.progress().fraction());
+      // Once a trace has been timed (the shade phase starts after it), the renderer has an estimate.
+      if (snapshot.job.progress().phase() == "shade") {
+        EXPECT_TRUE(snapshot.job.progress().has_eta_seconds());
+        EXPECT_GE(snapshot.job.progress().eta_seconds(), 0.0);
+      }
     }
   }
   ASSERT_EQ(snapshot.job.state(), v1::JOB_STATE_RUNNING);

@@ -110,6 +110,12 @@ std::vector<BadField> bad_fields() {
        E::invalid_argument, "environment.radiance.y"},
       {"radiance huge", [](v1::RenderJob& j) { j.mutable_environment()->mutable_radiance()->set_z(2e6); },
        E::invalid_argument, "environment.radiance.z"},
+      {"auto and radiance",
+       [](v1::RenderJob& j) {
+         j.mutable_environment()->set_auto_(true);
+         j.mutable_environment()->mutable_radiance()->set_x(1);
+       },
+       E::invalid_argument, "environment.auto"},
       {"token long", [](v1::RenderJob& j) { j.set_client_token(std::string(129, 'k')); }, E::invalid_argument,
        "clientToken"},
       {"token control", [](v1::RenderJob& j) { j.set_client_token("a\nb"); }, E::invalid_argument, "clientToken"},
