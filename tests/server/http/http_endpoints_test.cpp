@@ -9,6 +9,7 @@
 
 #include "image/image_io.h"
 #include "tests/server/http/http_test_client.h"
+#include "tests/server/http/shared_server_test.h"
 #include "tests/server/support/server_process.h"
 #include "tests/server/support/test_gltf.h"
 
@@ -23,26 +24,10 @@ bool is_lower_hex(const std::string& text, size_t length) {
          std::all_of(text.begin(), text.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
-class HttpEndpoints : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    folder_ = new TemporaryFolder();
-    server_ = new ServerProcess(folder_->path() + "/data", {"--workers", "1"});
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete folder_;
-  }
-  void TearDown() override {
-    if (HasFailure()) std::cerr << "server output:\n" << server_->output();
-  }
-  HttpTestClient client() { return HttpTestClient(server_->http_port()); }
-
-  static TemporaryFolder* folder_;
-  static ServerProcess* server_;
+class HttpEndpoints : public SharedServerTest<HttpEndpoints> {
+ public:
+  static std::vector<std::string> server_arguments() { return {"--workers", "1"}; }
 };
-TemporaryFolder* HttpEndpoints::folder_ = nullptr;
-ServerProcess* HttpEndpoints::server_ = nullptr;
 
 TEST_F(HttpEndpoints, HealthzAnswersOk) {
   const HttpReply reply = client().get("/healthz");

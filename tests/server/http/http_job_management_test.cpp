@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/http/http_test_client.h"
+#include "tests/server/http/shared_server_test.h"
 #include "tests/server/support/server_process.h"
 
 namespace dacrt::server::http_testing {
@@ -16,27 +17,13 @@ namespace {
 using testing::ServerProcess;
 using testing::TemporaryFolder;
 
-class HttpJobManagement : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    folder_ = new TemporaryFolder();
-    server_ = new ServerProcess(folder_->path() + "/data", {"--workers", "1"});
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete folder_;
-  }
-  void TearDown() override {
-    if (HasFailure()) std::cerr << "server output:\n" << server_->output();
-  }
-  HttpTestClient client() { return HttpTestClient(server_->http_port()); }
-  std::string job_path(const Json& job) { return "/v1/jobs/" + job["id"].get<std::string>(); }
+class HttpJobManagement : public SharedServerTest<HttpJobManagement> {
+ public:
+  static std::vector<std::string> server_arguments() { return {"--workers", "1"}; }
 
-  static TemporaryFolder* folder_;
-  static ServerProcess* server_;
+ protected:
+  std::string job_path(const Json& job) { return "/v1/jobs/" + job["id"].get<std::string>(); }
 };
-TemporaryFolder* HttpJobManagement::folder_ = nullptr;
-ServerProcess* HttpJobManagement::server_ = nullptr;
 
 TEST_F(HttpJobManagement, DeleteOfAFinishedJobRemovesItAndItsFiles) {
   HttpTestClient http = client();

@@ -10,6 +10,7 @@
 
 #include "image/image_io.h"
 #include "tests/server/http/http_test_client.h"
+#include "tests/server/http/shared_server_test.h"
 #include "tests/server/support/server_process.h"
 #include "tests/server/support/test_archive.h"
 #include "tests/server/support/test_gltf.h"
@@ -23,26 +24,10 @@ using testing::FolderFile;
 using testing::ServerProcess;
 using testing::TemporaryFolder;
 
-class HttpSceneLayouts : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    folder_ = new TemporaryFolder();
-    server_ = new ServerProcess(folder_->path() + "/data", {"--max-upload-mb", "1", "--max-upload-files", "40"});
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete folder_;
-  }
-  void TearDown() override {
-    if (HasFailure()) std::cerr << "server output:\n" << server_->output();
-  }
-  HttpTestClient client() { return HttpTestClient(server_->http_port()); }
-
-  static TemporaryFolder* folder_;
-  static ServerProcess* server_;
+class HttpSceneLayouts : public SharedServerTest<HttpSceneLayouts> {
+ public:
+  static std::vector<std::string> server_arguments() { return {"--max-upload-mb", "1", "--max-upload-files", "40"}; }
 };
-TemporaryFolder* HttpSceneLayouts::folder_ = nullptr;
-ServerProcess* HttpSceneLayouts::server_ = nullptr;
 
 httplib::MultipartFormDataItems as_parts(const std::vector<FolderFile>& folder) {
   httplib::MultipartFormDataItems parts;
