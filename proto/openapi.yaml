@@ -357,7 +357,21 @@ paths:
       - $ref: '#/components/parameters/JobId'
     get:
       operationId: getJobPreview
-      summary: A tone-mapped 8-bit sRGB PNG of the image
+      summary: An 8-bit sRGB PNG of the image through a view transform
+      description: >-
+        Without parameters, the preview the job wrote: the standard view transform (clamped, so radiance 1 is
+        white) at exposure 0. With view or exposure, made again from the job's EXR.
+      parameters:
+        - name: view
+          in: query
+          required: false
+          schema: {type: string, enum: [standard, filmic, reinhard]}
+          description: standard (clamped), filmic (ACES, Narkowicz's fit) or reinhard (x / (1 + x))
+        - name: exposure
+          in: query
+          required: false
+          schema: {type: number, minimum: -64, maximum: 64}
+          description: stops the image is brightened by before the view transform
       responses:
         '200':
           description: the preview

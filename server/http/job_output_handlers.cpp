@@ -1,10 +1,20 @@
 // GET /v1/jobs/{id}/image.exr, /stats.json, /preview.png: the files the job wrote, streamed from disk in pieces
 // (an EXR of a large render is hundreds of megabytes) with their Content-Type and Content-Length.
+// preview.png?view=V&exposure=STOPS renders the preview again from the job's EXR with that view transform and
+// exposure; without them the stored preview (standard view, exposure 0) is sent.
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
+#include <unistd.h>
 
+#include "image/image_io.h"
+#include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
 #include "server/http/request_parsing.h"
 
@@ -13,11 +23,62 @@ namespace {
 
 constexpr size_t kChunkBytes = 256 << 10;
 
+float exposure_parameter(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value) ||
+      std::fabs(value) > 64.0) {
+    throw ApiError(ErrorCode::invalid_argument,
+                   "exposure: " + quote_request_text(text) + " is not a number of stops in [-64, 64]", "exposure");
+  }
+  return float(value);
+}
+
+/// The preview of the job's EXR with `view` and `exposure`, encoded through a temporary file (the PNG writer
+/// writes files) that is removed before this returns.
+std::string preview_with(const OutputFile& exr, ViewTransform view, float exposure) {
+  static std::atomic<uint64_t> counter{0};
+  const std::filesystem::path temporary =
+      std::filesystem::temp_directory_path() /
+      ("dacrt-preview-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".png");
+  struct Remove {
+    std::filesystem::path path;
+    ~Remove() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  } remove{temporary};
+  write_png_preview(temporary.string(), read_image(exr.path.string()), exposure, view);
+  std::ifstream in(temporary, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
 }  // namespace
 
 void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
                        v1::OutputKind kind) {
-  check_query_parameters(request, {});
+  if (kind == v1::OUTPUT_KIND_PREVIEW_PNG) {
+    check_query_parameters(request, {"view", "exposure"});
+    if (request.has_param("view") || request.has_param("exposure")) {
+      ViewTransform view = ViewTransform::standard;
+      if (request.has_param("view")) {
+        try {
+          view = parse_view_transform(request.get_param_value("view"));
+        } catch (const std::invalid_argument& e) {
+          throw ApiError(ErrorCode::invalid_argument, e.what(), "view");
+        }
+      }
+      const float exposure = request.has_param("exposure") ? exposure_parameter(request.get_param_value("exposure")) : 0.f;
+      const OutputFile exr = context.backend.output_file(checked_job_id(request), v1::OUTPUT_KIND_EXR);
+      response.set_content(preview_with(exr, view, exposure), "image/png");
+      return;
+    }
+  } else {
+    check_query_parameters(request, {});
+  }
   const OutputFile output = context.backend.output_file(checked_job_id(request), kind);
   // Opened here, before the status line goes out, so that a missing file is a clean 500 and not a cut response.
   // Outputs are renamed into place once complete and never rewritten, so the open file stays what it was.

@@ -183,6 +183,35 @@ TEST_F(HttpEndpoints, JobRendersAndServesItsThreeFiles) {
   EXPECT_NE(stats.body.find("\"ours\""), std::string::npos);  // the report names the method
 }
 
+TEST_F(HttpEndpoints, PreviewTakesAViewTransformAndAnExposure) {
+  HttpTestClient http = client();
+  const HttpReply submitted = http.post_json("/v1/jobs", {{"sceneId", "cornell"}, {"width", 16}, {"height", 12},
+                                                          {"spp", 2}, {"bounces", 2}});
+  ASSERT_EQ(submitted.status, 202) << submitted;
+  const std::string id = submitted.json()["id"];
+  ASSERT_EQ(wait_until_final(http, id)["state"], "JOB_STATE_SUCCEEDED");
+  const auto pixels = [&](const std::string& query) {
+    const HttpReply png = http.get("/v1/jobs/" + id + "/preview.png" + query);
+    EXPECT_EQ(png.status, 200) << query << " " << png;
+    EXPECT_EQ(png.header("Content-Type"), "image/png");
+    return read_image_from_memory(png.body.data(), png.body.size(), "preview.png").pixels;
+  };
+  const std::vector<float> stored = pixels("");
+  // The stored preview is the standard view at exposure 0: made again with those, the same pixels.
+  EXPECT_EQ(pixels("?view=standard"), stored);
+  EXPECT_EQ(pixels("?exposure=0"), stored);
+  EXPECT_NE(pixels("?view=reinhard"), stored);
+  EXPECT_NE(pixels("?view=filmic&exposure=1"), stored);
+  // 64 stops down, every colour channel is black; the preview stays opaque.
+  const std::vector<float> dark = pixels("?exposure=-64");
+  for (size_t i = 0; i < dark.size(); ++i) EXPECT_EQ(dark[i], i % 4 == 3 ? 1.f : 0.f) << i;
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/preview.png?view=agx"), 400, "invalid_argument"));
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/preview.png?exposure=bright"), 400, "invalid_argument"));
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/preview.png?exposure=65"), 400, "invalid_argument"));
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/preview.png?gamma=2"), 400, "invalid_argument"));
+  EXPECT_TRUE(is_error(http.get("/v1/jobs/" + id + "/image.exr?view=filmic"), 400, "invalid_argument"));
+}
+
 TEST_F(HttpEndpoints, IdempotencyKeyReturnsTheSameJob) {
   HttpTestClient http = client();
   const Json spec = tiny_job();
