@@ -29,6 +29,14 @@ inline ServiceConfig test_config(const std::string& data_dir, int workers = 1) {
   return config;
 }
 
+/// test_config without the loaded-scene cache: every job loads its scene from its files (a StalledScene holds
+/// its job there; a scene whose files change on disk is read again).
+inline ServiceConfig uncached_test_config(const std::string& data_dir) {
+  ServiceConfig config = test_config(data_dir);
+  config.loaded_scene_cache = 0;
+  return config;
+}
+
 /// A job that never ends by itself within a test, on any machine: 2^28 paths (the most a job may have) of up to
 /// 32 bounces, which is tens of minutes on one fast thread. Tests that need a job still running (or a job still
 /// queued behind it) when they act use it, then cancel it or destroy the Backend; its render stops within
@@ -59,6 +67,12 @@ v1::Job wait_until(const Backend& backend, const std::string& id, Done&& done,
 inline v1::Job wait_until_final(const Backend& backend, const std::string& id,
                                 std::chrono::milliseconds guard = std::chrono::seconds(120)) {
   return wait_until(backend, id, [](const v1::Job& job) { return is_final(job.state()); }, guard);
+}
+
+/// Waits until the job has left the queue (for a job on a StalledScene: it is running, held in its load), and
+/// returns it then.
+inline v1::Job wait_until_dequeued(const Backend& backend, const std::string& id) {
+  return wait_until(backend, id, [](const v1::Job& job) { return job.state() != v1::JOB_STATE_QUEUED; });
 }
 
 /// Waits until the job is running and its render has begun tracing (so a render is in progress).

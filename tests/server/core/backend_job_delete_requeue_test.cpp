@@ -58,14 +58,12 @@ TEST(BackendJobDelete, FinishedJobIsRemovedWithItsFilesAndStaysGone) {
 
 TEST(BackendJobDelete, QueuedRunningAndCancellingJobsAreNotDeleted) {
   TemporaryFolder data;
-  ServiceConfig config = test_config(data.path());
-  config.loaded_scene_cache = 0;
+  ServiceConfig config = uncached_test_config(data.path());
   Backend backend(config);
   StalledScene scene(backend, data.path());
   const std::string running = backend.submit_job(tiny_job(scene.id())).job.id();
   const std::string queued = backend.submit_job(tiny_job()).job.id();
-  ASSERT_EQ(wait_until(backend, running, [](const v1::Job& j) { return j.state() != v1::JOB_STATE_QUEUED; }).state(),
-            v1::JOB_STATE_RUNNING);
+  ASSERT_EQ(wait_until_dequeued(backend, running).state(), v1::JOB_STATE_RUNNING);
   for (const auto& [id, state] : {std::pair{running, "running"}, std::pair{queued, "queued"}}) {
     const ApiError error = api_error_of([&] { backend.delete_job(id); });
     EXPECT_EQ(error.code(), ErrorCode::failed_precondition);
@@ -121,13 +119,11 @@ TEST(BackendJobRequeue, CancelledJobIsQueuedAgainWithItsHistoryAndWithoutItsOldF
 
 TEST(BackendJobRequeue, FailedJobRunsAgainAndItsErrorIsCleared) {
   TemporaryFolder data;
-  ServiceConfig config = test_config(data.path());
-  config.loaded_scene_cache = 0;
+  ServiceConfig config = uncached_test_config(data.path());
   Backend backend(config);
   StalledScene scene(backend, data.path());
   const std::string id = backend.submit_job(tiny_job(scene.id())).job.id();
-  ASSERT_EQ(wait_until(backend, id, [](const v1::Job& j) { return j.state() != v1::JOB_STATE_QUEUED; }).state(),
-            v1::JOB_STATE_RUNNING);
+  ASSERT_EQ(wait_until_dequeued(backend, id).state(), v1::JOB_STATE_RUNNING);
   scene.release();  // its load fails
   const v1::Job failed = wait_until_final(backend, id);
   ASSERT_EQ(failed.state(), v1::JOB_STATE_FAILED);

@@ -45,13 +45,11 @@ std::string submit_with_priority(Backend& backend, int priority) {
 
 TEST(BackendJobPriority, HigherPriorityRunsFirstAndFifoWithinOne) {
   TemporaryFolder data;
-  ServiceConfig config = test_config(data.path());
-  config.loaded_scene_cache = 0;
+  ServiceConfig config = uncached_test_config(data.path());
   Backend backend(config);
   StalledScene scene(backend, data.path());
   const std::string blocker = backend.submit_job(tiny_job(scene.id())).job.id();
-  ASSERT_EQ(wait_until(backend, blocker, [](const v1::Job& j) { return j.state() != v1::JOB_STATE_QUEUED; }).state(),
-            v1::JOB_STATE_RUNNING);
+  ASSERT_EQ(wait_until_dequeued(backend, blocker).state(), v1::JOB_STATE_RUNNING);
   const std::string normal_1 = submit_with_priority(backend, 0);
   const std::string high_1 = submit_with_priority(backend, 50);
   const std::string low = submit_with_priority(backend, -100);

@@ -348,13 +348,11 @@ TEST(BackendJobs, CancelRunningJobAnswersCancellingAtOnceThenItBecomesCancelled)
 // A job whose worker is held in its scene load (StalledScene) stays CANCELLING for as long as the test needs.
 TEST(BackendJobs, CancellingJobIsDurableRefusesOutputsAndASecondCancelChangesNothing) {
   TemporaryFolder data;
-  ServiceConfig config = test_config(data.path());
-  config.loaded_scene_cache = 0;
+  ServiceConfig config = uncached_test_config(data.path());
   Backend backend(config);
   StalledScene scene(backend, data.path());
   const std::string id = backend.submit_job(tiny_job(scene.id())).job.id();
-  ASSERT_EQ(wait_until(backend, id, [](const v1::Job& job) { return job.state() != v1::JOB_STATE_QUEUED; }).state(),
-            v1::JOB_STATE_RUNNING);
+  ASSERT_EQ(wait_until_dequeued(backend, id).state(), v1::JOB_STATE_RUNNING);
 
   const v1::Job cancelling = backend.cancel_job(id);
   ASSERT_EQ(cancelling.state(), v1::JOB_STATE_CANCELLING);

@@ -215,8 +215,7 @@ TEST(BackendSceneLayouts, NamesComeFromTheClientOrTheFiles) {
     }
   }
   // A restart reads the names back, and renders from the stored file in its folder.
-  ServiceConfig config = test_config(data.path());
-  config.loaded_scene_cache = 0;
+  ServiceConfig config = uncached_test_config(data.path());
   Backend restarted(config);
   EXPECT_EQ(restarted.get_scene(lantern_id).name(), "Lantern");
   const v1::Job job = wait_until_final(restarted, restarted.submit_job(tiny_job(lantern_id)).job.id());
