@@ -745,7 +745,9 @@ components:
         maxDepth: {type: integer, format: int32}
         waves: {$ref: '#/components/schemas/UInt64'}
         effects: {type: array, items: {$ref: '#/components/schemas/Effect'}}
-        reportJson: {type: string}
+        reportJson:
+          type: string
+          description: never sent over HTTP (GET /v1/jobs/{id}/stats.json serves the report); only gRPC's GetStatistics sets it
     Job:
       type: object
       properties:

@@ -35,6 +35,7 @@ add_library(dacrt::service_core ALIAS dacrt_service_core)
 add_library(dacrt_service_http STATIC
   http/access_log.cpp
   http/http_errors.cpp
+  http/http_listener.cpp
   http/http_routes.cpp
   http/http_server.cpp
   http/job_event_stream.cpp
@@ -44,6 +45,7 @@ add_library(dacrt_service_http STATIC
   http/request_parsing.cpp
   http/scene_handlers.cpp
   http/service_handlers.cpp
+  http/socket_stream.cpp
 )
 target_link_libraries(dacrt_service_http PUBLIC dacrt::service_core PkgConfig::HTTPLIB
   PRIVATE nlohmann_json::nlohmann_json)

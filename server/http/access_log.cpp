@@ -4,7 +4,8 @@
 
 namespace dacrt::server {
 
-std::string access_log_line(const httplib::Request& request, const httplib::Response& response, double milliseconds) {
+std::string access_log_line(const httplib::Request& request, const httplib::Response& response, double milliseconds,
+                            const std::string& connection_peer) {
   std::string target = request.target.empty() ? request.path : request.target;
   if (target.size() > 200) target = target.substr(0, 200) + "...";
   for (char& c : target) {
@@ -23,8 +24,8 @@ std::string access_log_line(const httplib::Request& request, const httplib::Resp
   char time[32] = "-";
   if (milliseconds >= 0) std::snprintf(time, sizeof time, "%.1fms", milliseconds);
   // A request refused before httplib parsed it (a broken request line) has no peer address filled in.
-  const std::string peer =
-      request.remote_addr.empty() ? "-" : request.remote_addr + ":" + std::to_string(request.remote_port);
+  std::string peer = connection_peer.empty() ? "-" : connection_peer;
+  if (!request.remote_addr.empty()) peer = request.remote_addr + ":" + std::to_string(request.remote_port);
   return "http " + peer + " \"" + method + " " + target +
          "\" " + std::to_string(response.status) + " " + bytes + " " + time;
 }

@@ -16,6 +16,7 @@
 #include "server/core/bearer_token.h"
 #include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
+#include "server/http/http_listener.h"
 #include "server/http/http_routes.h"
 
 namespace dacrt::server {
@@ -73,20 +74,9 @@ bool answer_unknown_method(const Request& request, Response& response) {
                                             ", not " + quote_request_text(request.method, 16)));
   response.set_header("Allow", joined(match.allowed));
   // The request's headers (and any body) were not read: nothing after them on this connection is a request.
-  response.set_header("Connection", "close");
+  close_connection_after_answer(response);
   return true;
 }
-
-/// httplib::Server with a listen backlog fit for bursts. cpp-httplib 0.11.4 listens with a backlog of 5: a burst
-/// of connections (20 clients at once) overflows the accept queue and the kernel drops or resets some of them.
-/// listen() on a socket that already listens sets the new backlog.
-class BurstTolerantServer : public httplib::Server {
- public:
-  void widen_backlog() {
-    const socket_t socket = svr_sock_;
-    if (socket != INVALID_SOCKET) ::listen(socket, SOMAXCONN);
-  }
-};
 
 }  // namespace
 
@@ -94,7 +84,7 @@ struct HttpServer::Impl {
   Backend& backend;
   HttpServerOptions options;
   HttpContext context;
-  BurstTolerantServer server;
+  HttpListener server;
 
   Impl(Backend& b, HttpServerOptions o) : backend(b), options(std::move(o)), context(b) {
     context.event_keepalive_interval = options.event_keepalive_interval;
@@ -131,7 +121,7 @@ struct HttpServer::Impl {
     } catch (const ApiError& error) {
       set_error_response(response, error);
       // The body was not read: the client must not send the next request on this connection behind it.
-      if (declares_body(request)) response.set_header("Connection", "close");
+      if (declares_body(request)) close_connection_after_answer(response);
       return true;
     }
   }
@@ -195,6 +185,9 @@ struct HttpServer::Impl {
     server.set_error_handler(httplib::Server::HandlerWithResponse([](const Request& request, Response& response) {
       if (!response.body.empty() || response.content_provider_) return HandlerResponse::Unhandled;
       if (answer_unknown_method(request, response)) return HandlerResponse::Handled;
+      // httplib's own refusals (a malformed request line or headers, a target over 8 KiB, a body over its limit)
+      // leave the rest of the request unread.
+      close_connection_after_answer(response);
       std::string message = message_for_status(response.status);
       if (response.status == 400 && request.method.empty()) {
         message = "malformed request line (an unknown HTTP method, or a target that is not a path)";
@@ -221,7 +214,7 @@ struct HttpServer::Impl {
           request_started ? std::chrono::duration<double, std::milli>(Clock::now() - request_start).count() : -1.0;
       request_started = false;
       if (!options.access_log) return;
-      const std::string line = access_log_line(request, response, milliseconds) + "\n";
+      const std::string line = access_log_line(request, response, milliseconds, current_connection_peer()) + "\n";
       std::fwrite(line.data(), 1, line.size(), stderr);  // one write per line: lines of threads do not mix
     });
   }
@@ -257,7 +250,7 @@ struct HttpServer::Impl {
             return consumed = reader(std::move(header), std::move(receiver));
           });
       run_guarded(response, [&] { handler(context, request, response, tracking); });
-      if (!consumed && declares_body(request)) response.set_header("Connection", "close");
+      if (!consumed && declares_body(request)) close_connection_after_answer(response);
     });
   }
 

@@ -152,6 +152,7 @@ TEST_F(HttpEndpoints, JobRendersAndServesItsThreeFiles) {
   EXPECT_EQ(done["progress"]["fraction"], 1.0);
   EXPECT_EQ(done["attempts"], 1);
   EXPECT_GT(std::stoll(done["statistics"]["rays"].get<std::string>()), 32 * 24 * 2 - 1);
+  EXPECT_FALSE(done["statistics"].contains("reportJson")) << "stats.json is the report; the Job does not carry it";
   EXPECT_GT(done["timings"]["renderMs"].get<double>(), 0.0);
   std::vector<std::string> states;
   for (const Json& change : done["history"]) states.push_back(change["state"]);

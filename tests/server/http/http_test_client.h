@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -110,12 +111,9 @@ class HttpTestClient {
   std::string token_;
 };
 
-/// Sends `bytes` on a fresh connection and returns the first response the server writes (status, headers, and a
-/// body of its Content-Length). For requests a client library would refuse to send: broken request lines, lying
-/// Content-Lengths, unknown HTTP methods. The sending side stays open (httplib takes a half-closed connection for
-/// a client that has gone and answers nothing).
-inline HttpReply raw_request(int port, const std::string& bytes) {
-  HttpReply out;
+/// A connection to the server on loopback with 10 s send and receive timeouts, `bytes` sent on it (as far as the
+/// server reads them: it may answer and stop reading before the end). -1 when it cannot connect.
+inline int connect_and_send(int port, const std::string& bytes) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -126,14 +124,47 @@ inline HttpReply raw_request(int port, const std::string& bytes) {
   setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
   if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
     close(fd);
-    out.error = "connect failed";
-    return out;
+    return -1;
   }
   size_t sent = 0;
   while (sent < bytes.size()) {
     const ssize_t n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) break;  // the server may answer and stop reading before the end: fine
+    if (n <= 0) break;
     sent += size_t(n);
+  }
+  return fd;
+}
+
+/// Sends `bytes` on a fresh connection and returns everything the server writes until it closes the connection,
+/// and whether it did (false: the 10 s receive timeout passed first).
+inline std::pair<std::string, bool> raw_exchange_until_closed(int port, const std::string& bytes) {
+  const int fd = connect_and_send(port, bytes);
+  if (fd < 0) return {"", false};
+  std::string text;
+  char buffer[4096];
+  bool closed = false;
+  while (true) {
+    const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
+    if (n <= 0) {
+      closed = n == 0;
+      break;
+    }
+    text.append(buffer, size_t(n));
+  }
+  close(fd);
+  return {text, closed};
+}
+
+/// Sends `bytes` on a fresh connection and returns the first response the server writes (status, headers, and a
+/// body of its Content-Length). For requests a client library would refuse to send: broken request lines, lying
+/// Content-Lengths, unknown HTTP methods. The sending side stays open (httplib takes a half-closed connection for
+/// a client that has gone and answers nothing).
+inline HttpReply raw_request(int port, const std::string& bytes) {
+  HttpReply out;
+  const int fd = connect_and_send(port, bytes);
+  if (fd < 0) {
+    out.error = "connect failed";
+    return out;
   }
   std::string text;
   char buffer[4096];
