@@ -247,19 +247,13 @@ paths:
         default: {$ref: '#/components/responses/Error'}
     delete:
       operationId: deleteJob
-      summary: Remove a finished job and its files (a queued or running one is cancelled, deprecated)
+      summary: Remove a finished job and its files
       description: |
         A succeeded, failed or cancelled job is removed with its record and its output files (204); its
-        clientToken may then be used again. A job that is queued, running or cancelling is not removed: for one
-        release it is cancelled instead and answered 200 as POST /v1/jobs/{id}:cancel answers (the behaviour of
-        DELETE before :cancel existed; deprecated, use POST /v1/jobs/{id}:cancel).
+        clientToken may then be used again. A job that is queued, running or cancelling is refused (409,
+        failed_precondition) and left as it is: cancel it first with POST /v1/jobs/{id}:cancel.
       responses:
         '204': {description: removed}
-        '200':
-          description: (deprecated) the job was not finished, and was cancelled as POST /v1/jobs/{id}:cancel does
-          content:
-            application/json:
-              schema: {$ref: '#/components/schemas/Job'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
@@ -404,7 +398,15 @@ paths:
           description: the event stream
           content:
             text/event-stream:
-              schema: {type: string}
+              schema:
+                description: one event's fields; data is the Job as one line of JSON
+                type: object
+                required: [event, id, data]
+                properties:
+                  event: {type: string, enum: [job]}
+                  id: {type: string, pattern: '^[0-9]+$'}
+                  data: {type: string}
+                  retry: {type: integer, enum: [2000]}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '429': {$ref: '#/components/responses/TooManyRequests'}
@@ -646,13 +648,16 @@ components:
     Environment:
       type: object
       additionalProperties: false
+      not:
+        required: [radiance, auto]
+        properties: {auto: {enum: [true]}}
       properties:
         radiance: {$ref: '#/components/schemas/Radiance'}
         auto:
           type: boolean
           description: >-
             true: where nothing in the scene emits light, a constant white sky of radiance 1 (the Job's warnings
-            say so); elsewhere nothing. Refused (400) together with a non-zero radiance.
+            say so); elsewhere nothing. Refused (400) together with a radiance (even a zero one).
     RenderJob:
       type: object
       additionalProperties: false

@@ -200,11 +200,10 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
     case v1::Camera::KIND_NOT_SET: break;
   }
   check_radiance(job.environment().radiance());
-  if (job.environment().auto_()) {
-    const v1::Vec3& r = job.environment().radiance();
-    if (r.x() != 0.0 || r.y() != 0.0 || r.z() != 0.0) {
-      refuse("environment.auto", "give environment.radiance or environment.auto, not both");
-    }
+  // Both given, even a zero radiance: which of the two was meant is not ours to guess (and openapi.yaml can say
+  // "not both" but not "not both unless zero").
+  if (job.environment().auto_() && job.environment().has_radiance()) {
+    refuse("environment.auto", "give environment.radiance or environment.auto: true, not both");
   }
   check_client_token(job.client_token());
   check_job_name(job.name(), "name");

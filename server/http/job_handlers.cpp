@@ -105,24 +105,11 @@ void handle_get_job(HttpContext& context, const httplib::Request& request, httpl
 
 void handle_delete_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {
   check_query_parameters(request, {});
-  const std::string id = checked_job_id(request);
-  // A job can change between the two calls (finish while it is cancelled): the second try sees the new state.
-  for (int attempt = 0;; ++attempt) {
-    try {
-      context.backend.delete_job(id);
-      response.status = 204;
-      return;
-    } catch (const ApiError& error) {
-      if (error.code() != ErrorCode::failed_precondition || attempt > 0) throw;
-    }
-    // Deprecated (for one release): DELETE of an unfinished job cancels it, as it did before POST :cancel.
-    try {
-      set_job_response(response, context.backend.cancel_job(id));
-      return;
-    } catch (const ApiError& error) {
-      if (error.code() != ErrorCode::conflict || attempt > 0) throw;  // conflict: it finished meanwhile
-    }
-  }
+  // Only a finished job: an unfinished one is refused (409 failed_precondition), as gRPC's DeleteJob refuses it.
+  // (DELETE cancelled an unfinished job before POST :cancel existed; a DELETE that answers 2xx must leave the
+  // job gone, as clients and API fuzzers expect of it.)
+  context.backend.delete_job(checked_job_id(request));
+  response.status = 204;
 }
 
 void handle_cancel_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {

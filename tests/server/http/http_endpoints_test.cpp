@@ -245,7 +245,7 @@ TEST_F(HttpEndpoints, RunningJobIsCancellingAtOnceThenCancelledAndItsFilesAreNot
   ASSERT_EQ(wait_until_started(http, id)["state"], "JOB_STATE_RUNNING");
 
   // The answer does not wait for the render: 200 with the request recorded.
-  const HttpReply cancelled = http.del("/v1/jobs/" + id);
+  const HttpReply cancelled = http.send("POST", "/v1/jobs/" + id + ":cancel");
   ASSERT_EQ(cancelled.status, 200) << cancelled;
   const Json answer = cancelled.json();
   EXPECT_EQ(answer["state"], "JOB_STATE_CANCELLING");

@@ -78,7 +78,7 @@ TEST_F(HttpJobEvents, FollowAQueuedJobThroughItsProgressToSuccess) {
   HttpReply cancelled_ahead;
   const HttpReply reply = http.get_streaming("/v1/jobs/" + id + "/events", [&](const char* data, size_t length) {
     // The first event is written once the stream is set up; then the job ahead goes, and the watched one runs.
-    if (stream.empty()) cancelled_ahead = HttpTestClient(server_->http_port()).del("/v1/jobs/" + ahead["id"].get<std::string>());
+    if (stream.empty()) cancelled_ahead = HttpTestClient(server_->http_port()).send("POST", "/v1/jobs/" + ahead["id"].get<std::string>() + ":cancel");
     stream.append(data, length);
     return true;
   });
@@ -147,7 +147,7 @@ TEST_F(HttpJobEvents, ProgressOfARunningJobMovesAndNeverGoesBack) {
     EXPECT_GE(fraction, last_fraction);
     last_fraction = fraction;
   }
-  EXPECT_EQ(http.del("/v1/jobs/" + id).status, 200);
+  EXPECT_EQ(http.send("POST", "/v1/jobs/" + id + ":cancel").status, 200);
   EXPECT_EQ(wait_until_final(http, id)["state"], "JOB_STATE_CANCELLED");
 }
 
@@ -181,7 +181,7 @@ TEST_F(HttpJobEvents, CancelledJobEndsItsStreamWithTheCancelledState) {
     if (cancel.status == 0) {
       for (const Json& update : jobs_of(parse_events(stream))) {
         if (update.value("state", "") != "JOB_STATE_RUNNING") continue;
-        cancel = HttpTestClient(server_->http_port()).del("/v1/jobs/" + id);
+        cancel = HttpTestClient(server_->http_port()).send("POST", "/v1/jobs/" + id + ":cancel");
         break;
       }
     }

@@ -1,5 +1,5 @@
 // The job API a render-farm user expects, over HTTP against the real dacrt-server: DELETE of a finished job (204,
-// gone with its files) and of an unfinished one (the deprecated cancel), POST :cancel and :requeue, names and
+// gone with its files) and of an unfinished one (refused: cancel it first), POST :cancel and :requeue, names and
 // labels with the ?name= and ?label= filters, cursor paging, and issue 10's fuzzer findings: defaults within the
 // server's limits (a server of its own with --max-bounces 2), null refused, a camera with both index and pose,
 // 405 for QUERY and TRACE.
@@ -52,10 +52,10 @@ TEST_F(HttpJobManagement, CancelIsAPostAndDeleteOfAnUnfinishedJobStillCancelsIt)
   const HttpReply cancelled = http.send("POST", job_path(first) + ":cancel");
   ASSERT_EQ(cancelled.status, 200) << cancelled;
   EXPECT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLING");
-  // The former form, deprecated for one release: DELETE of a queued job cancels it and answers the job.
-  const HttpReply deleted = http.del(job_path(second));
-  ASSERT_EQ(deleted.status, 200) << deleted;
-  EXPECT_EQ(deleted.json()["state"], "JOB_STATE_CANCELLED");
+  // DELETE removes only a finished job: a queued one is refused (409) and stays as it was.
+  EXPECT_TRUE(is_error(http.del(job_path(second)), 409, "failed_precondition"));
+  EXPECT_EQ(http.get(job_path(second)).json()["state"], "JOB_STATE_QUEUED");
+  ASSERT_EQ(http.send("POST", job_path(second) + ":cancel").json()["state"], "JOB_STATE_CANCELLED");
   EXPECT_EQ(wait_until_final(http, first["id"])["state"], "JOB_STATE_CANCELLED");
   EXPECT_TRUE(is_error(http.send("POST", job_path(first) + ":cancel"), 409, "conflict"));
   // Cancelled is finished: now DELETE removes it.

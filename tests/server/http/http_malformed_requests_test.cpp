@@ -163,6 +163,9 @@ void add_out_of_range(std::vector<BadRequest>& cases) {
   add("labels", {Json({{"Shot", "1"}}), Json({{"1st", "1"}}), Json({{"", "1"}}), Json({{std::string(64, 'k'), "1"}})},
       base);
   add("labels.shot", {Json(std::string(64, 'v')), Json("a\tb")}, with(base, "labels", Json::object()));
+  cases.push_back(job_body("environment.auto with a radiance, even a zero one",
+                           with(base, "environment", {{"radiance", {{"x", 0}, {"y", 0}, {"z", 0}}}, {"auto", true}}).dump(),
+                           "environment.auto"));
   cases.push_back(job_body("eye equals target",
                            with(base, "camera.pose.target", base["camera"]["pose"]["eye"]).dump(), "camera.pose.target"));
   cases.push_back(job_body("up parallel to the view",

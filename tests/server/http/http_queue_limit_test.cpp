@@ -27,7 +27,7 @@ TEST(HttpQueueLimit, FullQueueIs429WithRetryAfter) {
   EXPECT_GE(std::stoi(refused.header("Retry-After").empty() ? "0" : refused.header("Retry-After")), 1) << refused;
   EXPECT_EQ(http.get("/v1/jobs").json()["jobs"].size(), 2u);  // the refused one was not recorded
 
-  const HttpReply cancelled = http.del("/v1/jobs/" + running["id"].get<std::string>());
+  const HttpReply cancelled = http.cancel(running["id"].get<std::string>());
   EXPECT_EQ(cancelled.status, 200) << cancelled;
   EXPECT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLING");
   EXPECT_EQ(wait_until_final(http, queued["id"])["state"], "JOB_STATE_SUCCEEDED");

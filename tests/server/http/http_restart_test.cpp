@@ -80,7 +80,7 @@ TEST(HttpRestart, KillDuringARenderThenRestartRunsTheJobAgainAndKeepsEarlierFile
   EXPECT_EQ(again["attempts"], 2);
   EXPECT_TRUE(is_error(http.get("/v1/jobs/" + interrupted_id + "/image.exr"), 409, "not_ready"));
   // (It would take too long to finish; the job that waited behind it shows a requeued job running to its files.)
-  EXPECT_EQ(http.del("/v1/jobs/" + interrupted_id).status, 200);
+  EXPECT_EQ(http.cancel(interrupted_id).status, 200);
   const Json done = wait_until_final(http, waiting_id);
   ASSERT_EQ(done["state"], "JOB_STATE_SUCCEEDED") << done.dump();
   EXPECT_EQ(done["attempts"], 1);
@@ -107,7 +107,7 @@ TEST(HttpRestart, SigtermWhileAJobIsCancellingLeavesItCancelledAndNotRunAgain) {
     ASSERT_TRUE(job.is_object());
     id = job["id"];
     ASSERT_EQ(wait_until_started(http, id)["state"], "JOB_STATE_RUNNING");
-    const HttpReply cancelled = http.del("/v1/jobs/" + id);
+    const HttpReply cancelled = http.cancel(id);
     ASSERT_EQ(cancelled.status, 200) << cancelled;
     ASSERT_EQ(cancelled.json()["state"], "JOB_STATE_CANCELLING");
     EXPECT_EQ(server.stop(), 0) << server.output();  // at once, whether or not the worker got to the request

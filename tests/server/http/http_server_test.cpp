@@ -1,7 +1,7 @@
 // HttpServer in this process over a real Backend (cpp-httplib's ServerTest idea: listen on a thread, a real client,
 // then stop and join), for what the dacrt-server binary cannot show quickly: an idle event stream gets keep-alive
 // comments, stop() ends open event streams instead of waiting for their jobs, and a job held CANCELLING (its
-// worker blocked in the scene load, StalledScene) shows on its event stream and in DELETE's answers.
+// worker blocked in the scene load, StalledScene) shows on its event stream and in the cancel answers.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -104,7 +104,7 @@ TEST(HttpServerInProcess, CancellingJobShowsOnItsEventStreamUntilItIsCancelled) 
   const std::string path = "/v1/jobs/" + id;
 
   std::string stream;
-  HttpReply first_delete, second_delete, image, stats, listed;
+  HttpReply first_cancel, second_cancel, image, stats, listed;
   bool released = false;
   const auto guard = std::chrono::steady_clock::now() + std::chrono::seconds(240);  // against a hang only
   HttpTestClient http(port);
@@ -115,12 +115,12 @@ TEST(HttpServerInProcess, CancellingJobShowsOnItsEventStreamUntilItIsCancelled) 
       return false;
     }
     HttpTestClient other(port);
-    if (first_delete.status == 0 && stream.find("\"state\":\"JOB_STATE_RUNNING\"") != std::string::npos) {
-      first_delete = other.del(path);
+    if (first_cancel.status == 0 && stream.find("\"state\":\"JOB_STATE_RUNNING\"") != std::string::npos) {
+      first_cancel = other.send("POST", path + ":cancel");
     }
     if (!released && stream.find("\"state\":\"JOB_STATE_CANCELLING\"") != std::string::npos) {
-      // Still cancelling (its worker is held): a second DELETE changes nothing, its files are not ready.
-      second_delete = other.del(path);
+      // Still cancelling (its worker is held): a second cancel changes nothing, its files are not ready.
+      second_cancel = other.send("POST", path + ":cancel");
       image = other.get(path + "/image.exr");
       stats = other.get(path + "/stats.json");
       listed = other.get("/v1/jobs?state=cancelling");
@@ -133,13 +133,13 @@ TEST(HttpServerInProcess, CancellingJobShowsOnItsEventStreamUntilItIsCancelled) 
   serving.join();
 
   ASSERT_EQ(reply.status, 200) << reply;
-  ASSERT_EQ(first_delete.status, 200) << first_delete;
-  const Json answer = first_delete.json();
+  ASSERT_EQ(first_cancel.status, 200) << first_cancel;
+  const Json answer = first_cancel.json();
   EXPECT_EQ(answer["state"], "JOB_STATE_CANCELLING");
   EXPECT_EQ(answer["history"].back()["reason"], "cancel requested by the client");
   ASSERT_TRUE(released) << stream;
-  EXPECT_EQ(second_delete.status, 200) << second_delete;
-  EXPECT_EQ(second_delete.json(), answer);  // unchanged: no new history entry
+  EXPECT_EQ(second_cancel.status, 200) << second_cancel;
+  EXPECT_EQ(second_cancel.json(), answer);  // unchanged: no new history entry
   EXPECT_TRUE(is_error(image, 409, "not_ready"));
   EXPECT_NE(image.json()["error"]["message"].get<std::string>().find("cancelling"), std::string::npos) << image;
   EXPECT_TRUE(is_error(stats, 409, "not_ready"));

@@ -61,6 +61,8 @@ class HttpTestClient {
   HttpReply del(const std::string& path, httplib::Headers headers = {}) {
     return reply(client_.Delete(path, with_token(std::move(headers))));
   }
+  /// POST /v1/jobs/{id}:cancel.
+  HttpReply cancel(const std::string& job_id) { return send("POST", "/v1/jobs/" + job_id + ":cancel"); }
   HttpReply post(const std::string& path, const std::string& body, const std::string& content_type,
                  httplib::Headers headers = {}) {
     return reply(client_.Post(path, with_token(std::move(headers)), body, content_type));
