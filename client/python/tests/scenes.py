@@ -1,0 +1,52 @@
+"""Tiny glTF scenes made in the tests: a quad in a .gltf with its buffer in a sub-folder, and its zip."""
+
+from __future__ import annotations
+
+import json
+import struct
+import zipfile
+from pathlib import Path
+
+
+def write_quad_gltf(folder: Path, *, with_texture: bool = False, buffer_uri: str = "data/quad.bin") -> Path:
+    """folder/scene.gltf + folder/<buffer_uri>: an emissive quad facing +z; optionally a texture that is absent."""
+    positions = [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)]
+    indices = [0, 1, 2, 0, 2, 3]
+    data = b"".join(struct.pack("<3f", *p) for p in positions) + struct.pack("<6H", *indices)
+    (folder / buffer_uri).parent.mkdir(parents=True, exist_ok=True)
+    (folder / buffer_uri).write_bytes(data)
+    material: dict[str, object] = {"emissiveFactor": [1.0, 1.0, 1.0],
+                                   "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1.0]}}
+    document: dict[str, object] = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "materials": [material],
+        "buffers": [{"uri": buffer_uri, "byteLength": len(data)}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+            {"buffer": 0, "byteOffset": 48, "byteLength": 12},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
+            {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        ],
+    }
+    if with_texture:
+        document["images"] = [{"uri": "textures/missing.png"}]
+        document["textures"] = [{"source": 0}]
+        material["pbrMetallicRoughness"] = {"baseColorTexture": {"index": 0}}
+    path = folder / "scene.gltf"
+    path.write_text(json.dumps(document))
+    return path
+
+
+def zip_folder(folder: Path, archive: Path) -> Path:
+    with zipfile.ZipFile(archive, "w") as out:
+        for file in sorted(folder.rglob("*")):
+            if file.is_file():
+                out.write(file, f"{folder.name}/{file.relative_to(folder).as_posix()}")
+    return archive
