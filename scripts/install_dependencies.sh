@@ -9,5 +9,6 @@ packages=(
   libopenimageio-dev openimageio-tools libssl-dev
   libcli11-dev libcpp-httplib-dev libarchive-dev libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   curl
+  python3 python3-venv python3-dev
 )
 install_missing_packages dependencies "${packages[@]}"

@@ -17,3 +17,12 @@ for cap in "${caps[@]}"; do
   DACRT_MAX_ISA=$cap ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600 -L engine \
     -R "$forced"
 done
+
+# The Python client and `dacrt` command (client/python): set up .venv/ (scripts/lib/python_venv.sh), then ruff,
+# mypy --strict on the package and pytest against the dacrt-server and dacrt-render built above.
+echo "== client/python: ruff, mypy --strict, pytest =="
+bash scripts/lib/python_venv.sh -e './client/python[test]'
+.venv/bin/ruff check --config client/python/pyproject.toml client/python
+.venv/bin/mypy --strict --config-file client/python/pyproject.toml client/python/src/dacrt
+DACRT_SERVER_EXE="$PWD/build/server/dacrt-server" DACRT_RENDER_EXE="$PWD/build/cli/dacrt-render" \
+  .venv/bin/python -m pytest -q -p no:cacheprovider client/python/tests

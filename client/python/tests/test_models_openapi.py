@@ -59,7 +59,7 @@ def openapi_type(schema: dict[str, Any], schemas: dict[str, Any]) -> str:
         if name == "JobState":
             return "enum[" + "|".join(schemas["JobState"]["enum"]) + "]"
         return "uint64" if name == "UInt64" else name
-    if "oneOf" in schema and all("$ref" in s and s["$ref"].endswith("UInt64") or s.get("type") == "integer"
+    if "oneOf" in schema and all(("$ref" in s and s["$ref"].endswith("UInt64")) or s.get("type") == "integer"
                                  for s in schema["oneOf"]):
         return "uint64"
     if "enum" in schema:

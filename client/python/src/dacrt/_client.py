@@ -109,7 +109,7 @@ def _progress_bar(job_id: str, enabled: bool) -> Any:
 def _update_bar(bar: Any, job: Job) -> None:
     progress = job.progress
     bar.n = min(1.0, max(0.0, progress.fraction))
-    phase = progress.phase
+    phase: str = progress.phase
     if phase in ("trace", "shade"):
         phase = f"{phase} bounce {progress.bounce}"
     eta = f", eta {progress.eta_seconds:.1f}s" if progress.eta_seconds is not None else ""

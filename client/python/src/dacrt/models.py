@@ -70,7 +70,7 @@ class _Model(BaseModel):
         return self.model_dump(mode="json", by_alias=True, exclude_none=True)
 
 
-class JobState(str, enum.Enum):
+class JobState(enum.StrEnum):
     UNSPECIFIED = "JOB_STATE_UNSPECIFIED"
     QUEUED = "JOB_STATE_QUEUED"
     RUNNING = "JOB_STATE_RUNNING"
