@@ -1,0 +1,1 @@
+"""`dacrt compare` (placeholder until dacrt.compare lands)."""
