@@ -326,7 +326,7 @@ class StatsReport(_Report):
     schema_version: int = 0
     dacrt_version: str = ""
     job: dict[str, Any] = Field(default_factory=dict)
-    dacrt: dict[str, Any] = Field(default_factory=dict)
+    dacrt: dict[str, Any] | None = None  # the DACRT settings; null for embree
     scene: dict[str, Any] = Field(default_factory=dict)
     bounces: list[BounceReport] = Field(default_factory=list)
     totals: TotalsReport = Field(default_factory=TotalsReport)
