@@ -59,7 +59,7 @@ class SceneEntry:
             bounces=s.get("bounces"),
             seed=s.get("seed"),
             threads=s.get("threads"),
-            method=method,  # type: ignore[arg-type]
+            method=method,
             environment=_environment(s.get("environment"), self.name),
             camera=_camera(s.get("camera"), self.name),
             name=f"compare:{self.name}",
