@@ -91,10 +91,10 @@ def test_compare_end_to_end(server: dacrt.LocalServer, scene_set: Path, tmp_path
                     assert job.timings is not None and run["timings"]["trace_ms"] == job.timings.trace_ms
                     assert run["image_checksum"] == client.image(run["job_id"]).pixel_checksum()
                 summary = scene["summary"][method]
-                assert summary["median_ms"] == sorted(r["timings"]["trace_ms"] for r in runs)[0] / 2 + \
-                    sorted(r["timings"]["trace_ms"] for r in runs)[1] / 2
-            speedup = scene["speedups"]["afra"]["speedup"]
-            assert speedup == pytest.approx(scene["summary"]["afra"]["median_ms"] / scene["summary"]["ours"]["median_ms"])
+                times = sorted(r["timings"]["trace_ms"] for r in runs)
+                assert summary["median_ms"] == pytest.approx((times[0] + times[1]) / 2)
+            medians = {m: scene["summary"][m]["median_ms"] for m in ("afra", "ours")}
+            assert scene["speedups"]["afra"]["speedup"] == pytest.approx(medians["afra"] / medians["ours"])
         accuracy = report["scenes"][0]["accuracy"]
         assert accuracy["reference_spp"] == 8 and [p["spp"] for p in accuracy["series"]["ours"]] == [1, 2]
         errors = [p["rmse"] for p in accuracy["series"]["afra"]]

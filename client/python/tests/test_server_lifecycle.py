@@ -18,7 +18,7 @@ def test_watch_resumes_across_a_kill_and_restart(server_binary: Path, tmp_path: 
     server = LocalServer(server_binary, data_dir=tmp_path / "data").start()
     try:
         client = dacrt.Client(server.url)
-        job = client.submit(tiny_job(width=128, height=128, spp=16, bounces=3, name="restarted"))
+        job = client.submit(tiny_job(width=256, height=256, spp=32, bounces=3, name="restarted"))
         seen: list[dacrt.Job] = []
         killed = threading.Event()
         for update in client.watch(job.id, reconnect_for=60):
@@ -32,7 +32,7 @@ def test_watch_resumes_across_a_kill_and_restart(server_binary: Path, tmp_path: 
         assert final.state is JobState.SUCCEEDED, final
         assert final.attempts == 2  # run again after the restart
         assert any("restart" in change.reason for change in final.history)
-        assert client.image(job.id).width == 128
+        assert client.image(job.id).width == 256
     finally:
         server.close()
 
