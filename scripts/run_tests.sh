@@ -2,6 +2,7 @@
 # The README's test command: installs what is missing, builds, and runs every test through ctest; then runs the
 # tracer-level engine suites again with the kernels an AVX2 machine and an SSE-only machine use, forced on this
 # CPU through DACRT_MAX_ISA (engine/simd/cpu_isa.h), so that every machine checks the paths other users take.
+# Last, the Python client (client/python) in .venv/: ruff, mypy --strict and pytest against the built binaries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
