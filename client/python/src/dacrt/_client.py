@@ -100,7 +100,7 @@ def _progress_bar(job_id: str, enabled: bool) -> Any:
         total=1.0,
         desc=f"job {job_id[:8]}",
         unit="",
-        bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix} [{elapsed}<{remaining}]",
+        bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}{postfix}",
         disable=None if enabled else True,
         leave=True,
     )
