@@ -112,6 +112,17 @@ def test_jobs_list_show_watch_cancel(run, server: dacrt.LocalServer) -> None:  #
     assert code == 1 and "cancelled" in stderr  # a job that did not succeed: exit 1
     code, _, stderr = run("jobs", "cancel", queued.id)
     assert code == 1 and "conflict" in stderr
+    code, stdout, _ = run("jobs", "requeue", queued.id, "--json")
+    assert code == 0 and json.loads(stdout)[0]["state"] in ("JOB_STATE_QUEUED", "JOB_STATE_RUNNING")
+    code, _, stderr = run("jobs", "rm", queued.id)
+    assert code == 1 and "cancel" in stderr  # not finished: refused (409), naming the way out
+    run("jobs", "cancel", queued.id)
+    with dacrt.Client(server.url) as client:
+        client.wait(queued.id, progress=False, raise_on_failure=False)
+    code, _, stderr = run("jobs", "rm", queued.id, done.id)
+    assert code == 0, stderr
+    code, stdout, _ = run("jobs", "list", "--name", "cli-jobs", "--json")
+    assert json.loads(stdout) == []
 
 
 def test_methods(run) -> None:  # type: ignore[no-untyped-def]

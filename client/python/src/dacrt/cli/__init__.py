@@ -14,7 +14,7 @@ from .. import __version__
 from .._client import DEFAULT_TIMEOUT, Client
 from .._errors import JobError
 from ..models import Camera, Environment, Job, JobState, Radiance, RenderJob
-from ._output import EXIT_INTERRUPTED, Output, handled
+from ._output import EXIT_INTERRUPTED, Output, fail, handled
 
 __all__ = ["app", "main"]
 
@@ -361,6 +361,35 @@ def jobs_cancel(ctx: typer.Context, ids: Annotated[list[str], typer.Argument()],
         return
     for job in jobs:
         typer.echo(f"{job.id} {job.state.short}")
+
+
+@jobs_app.command("requeue")
+def jobs_requeue(
+    ctx: typer.Context, ids: Annotated[list[str], typer.Argument()], json_output: JsonFlag = False
+) -> None:
+    """Queue failed or cancelled jobs again."""
+    settings = _settings(ctx)
+    output = settings.output(json_output)
+    with handled(), settings.client() as client:
+        jobs = [client.requeue(job_id) for job_id in ids]
+    if output.json:
+        output.data(jobs)
+        return
+    for job in jobs:
+        typer.echo(f"{job.id} {job.state.short}")
+
+
+@jobs_app.command("rm")
+def jobs_rm(ctx: typer.Context, ids: Annotated[list[str], typer.Argument()]) -> None:
+    """Remove finished jobs with their files (unfinished ones are refused: cancel them first)."""
+    settings = _settings(ctx)
+    with handled(), settings.client() as client:
+        for job_id in ids:
+            state = client.job(job_id).state
+            if not state.is_final:
+                raise fail(f"job {job_id} is {state.short}: cancel it first (dacrt jobs cancel {job_id})")
+            client.delete_job(job_id)
+            settings.output().info(f"removed job {job_id}")
 
 
 # -- methods ---------------------------------------------------------------------------------------------------
