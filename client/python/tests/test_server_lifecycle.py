@@ -29,9 +29,13 @@ def test_watch_resumes_across_a_kill_and_restart(server_binary: Path, tmp_path: 
                 threading.Timer(0.5, server.start).start()
         assert killed.is_set()
         final = seen[-1]
-        assert final.state is JobState.SUCCEEDED, final
-        assert final.attempts == 2  # run again after the restart
-        assert any("restart" in change.reason for change in final.history)
+        history = [(c.state.short, c.reason) for c in final.history]
+        assert final.state is JobState.SUCCEEDED, history
+        # queued again by the restart and run to the end (attempt 2, or 1 when the kill came before the server
+        # had recorded the first run's start)
+        assert any("restart" in reason for _, reason in history), history
+        assert final.attempts in (1, 2), history
+        assert len(seen) > seen.index(next(j for j in seen if j.state is JobState.RUNNING)) + 1
         assert client.image(job.id).width == 256
     finally:
         server.close()
