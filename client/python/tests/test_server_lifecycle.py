@@ -18,7 +18,7 @@ def test_watch_resumes_across_a_kill_and_restart(server_binary: Path, tmp_path: 
     server = LocalServer(server_binary, data_dir=tmp_path / "data").start()
     try:
         client = dacrt.Client(server.url)
-        job = client.submit(tiny_job(width=256, height=256, spp=32, bounces=3, name="restarted"))
+        job = client.submit(tiny_job(width=256, height=256, spp=16, bounces=3, name="restarted"))
         seen: list[dacrt.Job] = []
         killed = threading.Event()
         for update in client.watch(job.id, reconnect_for=60):
