@@ -218,7 +218,7 @@ class Statistics(_Model):
     max_depth: int = 0
     waves: UInt64 = 0
     effects: list[Effect] = Field(default_factory=list)
-    report_json: str = ""
+    report_json: str | None = None  # only in gRPC GetStatistics; over HTTP stats.json is the report
 
 
 class Job(_Model):
