@@ -1,4 +1,4 @@
-openapi: 3.0.3
+openapi: 3.1.0
 # The HTTP API of dacrt-server. Bodies are the proto3 JSON mapping of proto/dacrt/v1/render.proto (the schema
 # lives there once; the schemas below restate its messages for HTTP clients): lowerCamelCase names, enums as their
 # names, 64-bit integers as strings on output (strings or numbers on input). A test (tests/server/http/
@@ -80,6 +80,10 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Scene'}
+          links:
+            getScene: {$ref: '#/components/links/GetScene'}
+            deleteScene: {$ref: '#/components/links/DeleteScene'}
+            submitJobOfScene: {$ref: '#/components/links/SubmitJobOfScene'}
         '200':
           description: the same content was already stored
           headers:
@@ -87,6 +91,10 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Scene'}
+          links:
+            getScene: {$ref: '#/components/links/GetScene'}
+            deleteScene: {$ref: '#/components/links/DeleteScene'}
+            submitJobOfScene: {$ref: '#/components/links/SubmitJobOfScene'}
         '400': {$ref: '#/components/responses/BadRequest'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
@@ -140,8 +148,9 @@ paths:
           required: false
           description: |
             the same key returns the same job (like the clientToken field, whose place it takes); printable
-            ASCII; when clientToken is given too, both must be equal (400 otherwise)
-          schema: {type: string, minLength: 1, maxLength: 128, pattern: '^[ -~]+$'}
+            ASCII; when clientToken is given too, both must be equal (400 otherwise). An empty value is no key
+            (the server, as many do, drops header fields without a value)
+          schema: {type: string, maxLength: 128, pattern: '^[ -~]*$'}
       requestBody:
         required: true
         content:
@@ -155,6 +164,15 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
+          links:
+            getJob: {$ref: '#/components/links/GetJob'}
+            watchJob: {$ref: '#/components/links/WatchJob'}
+            cancelJob: {$ref: '#/components/links/CancelJob'}
+            requeueJob: {$ref: '#/components/links/RequeueJob'}
+            deleteJob: {$ref: '#/components/links/DeleteJob'}
+            getJobImage: {$ref: '#/components/links/GetJobImage'}
+            getJobStatistics: {$ref: '#/components/links/GetJobStatistics'}
+            getJobPreview: {$ref: '#/components/links/GetJobPreview'}
         '200':
           description: an idempotent repeat; the existing job as it is now
           headers:
@@ -162,6 +180,15 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Job'}
+          links:
+            getJob: {$ref: '#/components/links/GetJob'}
+            watchJob: {$ref: '#/components/links/WatchJob'}
+            cancelJob: {$ref: '#/components/links/CancelJob'}
+            requeueJob: {$ref: '#/components/links/RequeueJob'}
+            deleteJob: {$ref: '#/components/links/DeleteJob'}
+            getJobImage: {$ref: '#/components/links/GetJobImage'}
+            getJobStatistics: {$ref: '#/components/links/GetJobStatistics'}
+            getJobPreview: {$ref: '#/components/links/GetJobPreview'}
         '400': {$ref: '#/components/responses/BadRequest'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
@@ -197,7 +224,7 @@ paths:
           required: false
           description: |
             key=value: only jobs that have this label with this value; repeat it for more labels (all must match;
-            at most 16; keys and values as a job's labels)
+            at most 16; keys and values as a job's labels). One key with two values matches no job.
           style: form
           explode: true
           schema:
@@ -479,6 +506,19 @@ components:
       description: 32 lowercase hex digits
       schema: {type: string, pattern: '^[0-9a-f]{32}$'}
 
+  # What a stateful client (or fuzzer) may call next with the id of a scene or job it got back.
+  links:
+    GetScene: {operationId: getScene, parameters: {id: '$response.body#/id'}}
+    DeleteScene: {operationId: deleteScene, parameters: {id: '$response.body#/id'}}
+    SubmitJobOfScene: {operationId: submitJob, requestBody: {sceneId: '$response.body#/id', width: 8, height: 8, spp: 1}}
+    GetJob: {operationId: getJob, parameters: {id: '$response.body#/id'}}
+    WatchJob: {operationId: watchJob, parameters: {id: '$response.body#/id'}}
+    CancelJob: {operationId: cancelJob, parameters: {id: '$response.body#/id'}}
+    RequeueJob: {operationId: requeueJob, parameters: {id: '$response.body#/id'}}
+    DeleteJob: {operationId: deleteJob, parameters: {id: '$response.body#/id'}}
+    GetJobImage: {operationId: getJobImage, parameters: {id: '$response.body#/id'}}
+    GetJobStatistics: {operationId: getJobStatistics, parameters: {id: '$response.body#/id'}}
+    GetJobPreview: {operationId: getJobPreview, parameters: {id: '$response.body#/id'}}
   headers:
     Location:
       description: the path of the created (or found) resource
@@ -630,8 +670,13 @@ components:
         eye: {$ref: '#/components/schemas/Vec3'}
         target: {$ref: '#/components/schemas/Vec3'}
         up: {$ref: '#/components/schemas/Vec3'}
-        fovYDegrees: {type: number, format: double, exclusiveMinimum: true, minimum: 0, exclusiveMaximum: true,
-                      maximum: 180}
+        fovYDegrees:
+          type: number
+          format: double
+          description: vertical field of view in degrees, in [0.001, 179.99]; 0 (or absent) is the default, 45
+          anyOf:
+            - enum: [0]
+            - {minimum: 0.001, maximum: 179.99}
     Camera:
       type: object
       additionalProperties: false
@@ -678,7 +723,14 @@ components:
             - {$ref: '#/components/schemas/UInt64'}
             - {type: integer, minimum: 0, maximum: 18446744073709551615}
           default: '1'
-        threads: {type: integer, format: int32, minimum: 0, default: 0, description: 0 is the server's threads per job}
+        threads:
+          type: integer
+          format: int32
+          minimum: 0
+          default: 0
+          description: >-
+            0 is the server's threads per job; at most the server's hardware threads (GET /v1/methods says how
+            many; 400 above)
         camera: {$ref: '#/components/schemas/Camera'}
         environment: {$ref: '#/components/schemas/Environment'}
         aovs: {type: boolean, default: false}
@@ -694,6 +746,7 @@ components:
             labels to find jobs by (GET /v1/jobs?label=key=value), as Kubernetes and Google Cloud have them: keys
             match ^[a-z][a-z0-9_-]{0,62}$ (400 naming labels otherwise)
           maxProperties: 16
+          propertyNames: {pattern: '^[a-z][a-z0-9_-]{0,62}$'}
           additionalProperties: {type: string, maxLength: 63, pattern: '^[ -~]*$'}
         priority:
           type: integer

@@ -2,7 +2,8 @@
 # The README's test command: installs what is missing, builds, and runs every test through ctest; then runs the
 # tracer-level engine suites again with the kernels an AVX2 machine and an SSE-only machine use, forced on this
 # CPU through DACRT_MAX_ISA (engine/simd/cpu_isa.h), so that every machine checks the paths other users take.
-# Last, the Python client (client/python) in .venv/: ruff, mypy --strict and pytest against the built binaries.
+# Last, in .venv/: the Python client (client/python: ruff, mypy --strict and pytest against the built binaries),
+# and the HTTP API fuzzed against proto/openapi.yaml by schemathesis (tests/api_fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -22,8 +23,12 @@ done
 # The Python client and `dacrt` command (client/python): set up .venv/ (scripts/lib/python_venv.sh), then ruff,
 # mypy --strict on the package and pytest against the dacrt-server and dacrt-render built above.
 echo "== client/python: ruff, mypy --strict, pytest =="
-bash scripts/lib/python_venv.sh -e './client/python[test]'
+bash scripts/lib/python_venv.sh -e './client/python[test]' -r scripts/requirements-api-fuzz.txt
 .venv/bin/ruff check --config client/python/pyproject.toml client/python
 .venv/bin/mypy --strict --config-file client/python/pyproject.toml client/python/src/dacrt
 DACRT_SERVER_EXE="$PWD/build/server/dacrt-server" DACRT_RENDER_EXE="$PWD/build/cli/dacrt-render" \
   .venv/bin/python -m pytest -q -p no:cacheprovider client/python/tests
+
+# The HTTP API against its OpenAPI document: schemathesis, every check, with and without a token; any finding
+# but the deliberate refusals in tests/api_fuzz/deliberate_refusals.py fails.
+bash tests/api_fuzz/fuzz_http_api.sh build

@@ -86,10 +86,14 @@ void check_pose(v1::CameraPose& pose) {
   const Vec3f target = pose_vector(pose.target(), "camera.pose.target");
   const Vec3f up = pose_vector(pose.up(), "camera.pose.up");
   const double fov = pose.fov_y_degrees();
-  const float fov_float = float(fov);  // 179.999999999 becomes 180 as a float, which the camera refuses
-  if (!std::isfinite(fov) || !(fov_float > 0.f && fov_float < 180.f)) {
-    refuse("camera.pose.fovYDegrees", number_text(fov) + " is outside (0, 180) degrees");
+  // A closed range that openapi.yaml can state and a float holds: the camera works in float, where 1e-300
+  // becomes 0 and 179.999999999 becomes 180, both of which it refuses.
+  constexpr double kMinFov = 0.001;
+  constexpr double kMaxFov = 179.99;
+  if (!std::isfinite(fov) || fov < kMinFov || fov > kMaxFov) {
+    refuse("camera.pose.fovYDegrees", number_text(fov) + " is outside [0.001, 179.99] degrees (0: the default, 45)");
   }
+  const float fov_float = float(fov);
   // In float, as PinholeCamera computes the frame (the same check), so what passes here also passes there.
   const CameraPoseNames names{"camera.pose.eye", "camera.pose.target", "camera.pose.up", "camera.pose.fovYDegrees"};
   if (const auto problem = find_camera_pose_problem(CameraPose{eye, target, up, fov_float}, names)) {
@@ -184,10 +188,18 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
                       " x " + std::to_string(job.spp()) + " = " + std::to_string(samples) +
                       " samples is over this server's limit of " + std::to_string(limits.max_pixel_samples));
   }
+  if (spec.has_bounces() && spec.bounces() > limits.max_bounces) {
+    refuse("bounces", std::to_string(spec.bounces()) + " is over this server's limit of " +
+                          std::to_string(limits.max_bounces) + " (--max-bounces)");
+  }
   job.set_bounces(checked_int(spec.has_bounces(), spec.bounces(), defaults.bounces, "bounces", 0, limits.max_bounces));
   job.set_method(spec.has_method() ? spec.method() : kDefaultMethod);
   check_method(job.method());
   if (!spec.has_seed()) job.set_seed(kDefaultSeed);
+  if (spec.has_threads() && (spec.threads() < 0 || spec.threads() > bounds.max_threads)) {
+    refuse("threads", std::to_string(spec.threads()) + " is outside 0.." + std::to_string(bounds.max_threads) +
+                          " (this server's limit: its hardware threads)");
+  }
   job.set_threads(checked_int(spec.has_threads(), spec.threads(), kDefaultThreads, "threads", 0, bounds.max_threads));
   if (!spec.has_aovs()) job.set_aovs(kDefaultAovs);
   switch (job.camera().kind_case()) {

@@ -31,7 +31,10 @@ v1::JobState parse_state(const std::string& text) {
 }
 
 /// Each ?label=key=value into `labels`, checked as a job's labels are (the error names the parameter "label").
-void add_label_filters(const httplib::Request& request, v1::ListJobsRequest& list) {
+/// Returns false when one key is given with two values: all filters must match and a job has one value a key,
+/// so nothing can (as a Kubernetes selector "a=1,a=2" selects nothing).
+bool add_label_filters(const httplib::Request& request, v1::ListJobsRequest& list) {
+  bool can_match = true;
   auto& labels = *list.mutable_labels();
   for (const std::string& text : query_values(request, "label")) {
     const size_t equals = text.find('=');
@@ -43,12 +46,14 @@ void add_label_filters(const httplib::Request& request, v1::ListJobsRequest& lis
     const std::string value = text.substr(equals + 1);
     const auto [place, inserted] = labels.insert({key, value});
     if (!inserted && place->second != value) {
-      throw ApiError(ErrorCode::invalid_argument,
-                     "label: " + quote_request_text(key) + " is given twice with different values; a job has one",
-                     "label");
+      google::protobuf::Map<std::string, std::string> other;
+      other[key] = value;
+      check_labels(other, "label");
+      can_match = false;
     }
   }
   check_labels(labels, "label");
+  return can_match;
 }
 
 void set_job_response(httplib::Response& response, const v1::Job& job) {
@@ -68,11 +73,8 @@ void handle_submit_job(HttpContext& context, const httplib::Request& request, ht
   if (request.get_header_value_count("Idempotency-Key") > 1) {
     throw ApiError(ErrorCode::invalid_argument, "Idempotency-Key: given more than once", "Idempotency-Key");
   }
-  const bool has_key = request.has_header("Idempotency-Key");
+  // cpp-httplib drops a header field with an empty value, so an empty key is no key (openapi.yaml says so).
   const std::string key = request.get_header_value("Idempotency-Key");
-  if (has_key && key.empty()) {
-    throw ApiError(ErrorCode::invalid_argument, "Idempotency-Key: empty key", "Idempotency-Key");
-  }
   const SubmitResult result = context.backend.submit_job(std::move(spec), key);
   response.status = result.created ? 202 : 200;
   response.set_header("Location", "/v1/jobs/" + result.job.id());
@@ -94,8 +96,10 @@ void handle_list_jobs(HttpContext& context, const httplib::Request& request, htt
   if (const std::vector<std::string> names = query_values(request, "name"); !names.empty()) {
     list.set_name(names.front());  // as sent, '=' included (check_query_parameters allows it once)
   }
-  add_label_filters(request, list);
-  response.set_content(to_json(context.backend.list_job_page(list)), "application/json");
+  const bool can_match = add_label_filters(request, list);
+  v1::ListJobsResponse page = context.backend.list_job_page(list);  // checks the other parameters either way
+  if (!can_match) page = v1::ListJobsResponse();
+  response.set_content(to_json(page), "application/json");
 }
 
 void handle_get_job(HttpContext& context, const httplib::Request& request, httplib::Response& response) {

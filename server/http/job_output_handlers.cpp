@@ -27,7 +27,9 @@ float exposure_parameter(const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value) ||
+  // ERANGE also flags an underflow ("5e-324"): a value that small is 0 stops for the preview, not an error.
+  const bool overflow = errno == ERANGE && std::fabs(value) >= 1.0;
+  if (text.empty() || end != text.c_str() + text.size() || overflow || !std::isfinite(value) ||
       std::fabs(value) > 64.0) {
     throw ApiError(ErrorCode::invalid_argument,
                    "exposure: " + quote_request_text(text) + " is not a number of stops in [-64, 64]", "exposure");

@@ -40,19 +40,14 @@ struct MultipartUpload {
 MultipartUpload read_multipart_upload(const httplib::ContentReader& reader, uint64_t limit, uint64_t max_files) {
   MultipartUpload upload;
   std::string* target = nullptr;  // where the current part's bytes go
+  std::string file_name;
   bool in_name_field = false;
   uint64_t total = 0;
   std::optional<ApiError> failure;
   const bool complete = reader(
       [&](const httplib::MultipartFormData& part) {
         try {
-          if (part.filename.empty()) {
-            if (part.name != "name") {
-              throw ApiError(ErrorCode::invalid_argument,
-                             "multipart part " + quote_request_text(part.name) +
-                                 " has no filename: every part is a file of the scene, except the field 'name'",
-                             "filename");
-            }
+          if (part.name == "name" && part.filename.empty()) {
             if (upload.name) {
               throw ApiError(ErrorCode::invalid_argument, "name: the form has more than one field 'name'", "name");
             }
@@ -61,7 +56,11 @@ MultipartUpload read_multipart_upload(const httplib::ContentReader& reader, uint
             in_name_field = true;
             return true;
           }
-          check_upload_file_name(part.filename, "filename");
+          // Every other part is a file of the scene, stored under its filename, or, for a part sent without
+          // one (curl -F 'textures/a.png=<a.png'), under its part name: either way a relative path whose
+          // components are plain names.
+          file_name = part.filename.empty() ? part.name : part.filename;
+          check_upload_file_name(file_name, "filename");
           if (upload.files.size() >= max_files) {
             throw ApiError(ErrorCode::payload_too_large, "the upload has more than " + std::to_string(max_files) +
                                                              " files, this server's limit (--max-upload-files)");
@@ -70,7 +69,7 @@ MultipartUpload read_multipart_upload(const httplib::ContentReader& reader, uint
           failure = error;
           return false;
         }
-        upload.files.push_back({part.filename, {}});
+        upload.files.push_back({file_name, {}});
         target = &upload.files.back().bytes;
         in_name_field = false;
         return true;

@@ -109,6 +109,9 @@ def test_cancel_a_running_job_and_requeue_it(client: dacrt.Client) -> None:
     for update in client.watch(job.id):
         if update.state is JobState.RUNNING:
             break
+    with pytest.raises(dacrt.FailedPreconditionError) as refused:
+        client.delete_job(job.id)  # only a finished job can be deleted
+    assert refused.value.field == "id"
     cancelled = client.cancel(job.id)
     assert cancelled.state in (JobState.CANCELLING, JobState.CANCELLED)
     with pytest.raises(dacrt.JobCancelledError) as caught:

@@ -128,7 +128,8 @@ TEST_F(HttpJobManagement, NamesAndLabelsAreFilteredOn) {
 
   EXPECT_TRUE(is_error(http.get("/v1/jobs?label=show"), 400, "invalid_argument", "label"));
   EXPECT_TRUE(is_error(http.get("/v1/jobs?label=Show=tide"), 400, "invalid_argument", "label"));
-  EXPECT_TRUE(is_error(http.get("/v1/jobs?label=show=a&label=show=b"), 400, "invalid_argument", "label"));
+  EXPECT_EQ(ids("label=show=a&label=show=b"), std::set<std::string>{});  // a job has one value a key
+  EXPECT_EQ(ids("label=show=tide&label=show=reef"), std::set<std::string>{});
   EXPECT_TRUE(is_error(http.get("/v1/jobs?name=a&name=b"), 400, "invalid_argument", "name"));
   spec["labels"] = {{"Bad Key", "x"}};
   EXPECT_TRUE(is_error(http.post_json("/v1/jobs", spec), 400, "invalid_argument", "labels"));

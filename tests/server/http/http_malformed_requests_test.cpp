@@ -319,8 +319,9 @@ void add_broken_multipart(std::vector<BadRequest>& cases) {
   }
   multipart("multipart buffer named '../geometry.bin'",
             {{"scene", gltf, "scene.gltf", ""}, {"buffer", bin, "../geometry.bin", ""}}, "filename");
-  multipart("multipart part without a filename", {{"scene", gltf, "", ""}, {"buffer", bin, "geometry.bin", ""}},
-            "filename");
+  // A part without a filename is the file its part name names: the same path rule.
+  multipart("multipart part without a filename, named ../scene.gltf",
+            {{"../scene.gltf", gltf, "", ""}, {"buffer", bin, "geometry.bin", ""}}, "filename");
   multipart("multipart .gltf without its buffer", {{"scene", gltf, "scene.gltf", ""}});
   multipart("multipart buffer without a .gltf", {{"buffer", bin, "geometry.bin", ""}});
   multipart("multipart with two .gltf files",

@@ -80,6 +80,14 @@ TEST_F(HttpSceneLayouts, FolderWithItsSubFoldersIsTheSceneDacrtRenderHashes) {
     if (key == "dacrt/sceneHash") hash = value;
   }
   EXPECT_EQ(hash, "sha256:" + scene["id"].get<std::string>());
+
+  // The same files as parts without a filename, each named by its path (curl -F 'textures/a.png=<a.png'): the
+  // same scene.
+  httplib::MultipartFormDataItems named;
+  for (const auto& [path, bytes] : folder) named.push_back({path, bytes, "", ""});
+  const HttpReply again = http.post_multipart("/v1/scenes", named);
+  ASSERT_EQ(again.status, 200) << again;  // already stored
+  EXPECT_EQ(again.json()["id"], scene["id"]);
 }
 
 TEST_F(HttpSceneLayouts, ZipAndTarGzAsTheBodyOrAsOnePartAreTheSameScene) {

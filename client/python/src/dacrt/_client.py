@@ -313,11 +313,9 @@ class Client(_Base):
     def requeue(self, job_id: str) -> Job:
         return Job.model_validate_json(self._request("POST", f"/v1/jobs/{_check_job_id(job_id)}:requeue").content)
 
-    def delete_job(self, job_id: str) -> Job | None:
-        """Removes a finished job with its files: None. A job that is not finished is not removed: for one release
-        the server cancels it instead (DELETE's former meaning) and this answers that Job."""
-        response = self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
-        return Job.model_validate_json(response.content) if response.status_code == 200 and response.content else None
+    def delete_job(self, job_id: str) -> None:
+        """Removes a finished job with its files. One that is not finished raises FailedPreconditionError (cancel it first)."""
+        self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
 
     def watch(self, job_id: str, *, reconnect_for: float = WATCH_RECONNECT_FOR) -> Iterator[Job]:
         """The job now and after every change (server-sent events), ending after a final state. When the
@@ -573,9 +571,8 @@ class AsyncClient(_Base):
         response = await self._request("POST", f"/v1/jobs/{_check_job_id(job_id)}:requeue")
         return Job.model_validate_json(response.content)
 
-    async def delete_job(self, job_id: str) -> Job | None:
-        response = await self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
-        return Job.model_validate_json(response.content) if response.status_code == 200 and response.content else None
+    async def delete_job(self, job_id: str) -> None:
+        await self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
 
     async def watch(self, job_id: str, *, reconnect_for: float = WATCH_RECONNECT_FOR) -> AsyncIterator[Job]:
         path = f"/v1/jobs/{_check_job_id(job_id)}/events"
