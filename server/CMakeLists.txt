@@ -15,6 +15,7 @@ add_library(dacrt_service_core STATIC
   core/job_store.cpp
   core/job_validation.cpp
   core/message_text.cpp
+  core/preview_render.cpp
   core/method_catalog.cpp
   core/metrics.cpp
   core/proto_json.cpp

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "server/core/preview_render.h"
 #include "server/grpc/grpc_call.h"
 #include "server/grpc/scene_upload_assembler.h"
 
@@ -32,7 +33,29 @@ std::string idempotency_key(const grpc::ServerContext& context) {
   return entry == metadata.end() ? std::string() : std::string(entry->second.data(), entry->second.size());
 }
 
-/// Sends the file in chunks; the first one says what it is and how long. At least one chunk, even when empty.
+/// Sends `total_bytes` in chunks of kImageChunkBytes, each filled by read(buffer, n); the first chunk says what
+/// they are and how long. At least one chunk, even when empty.
+template <class Read>
+grpc::Status stream_chunks(const std::string& content_type, uint64_t total_bytes, Read read,
+                           grpc::ServerContext& context, grpc::ServerWriter<v1::ImageChunk>& writer) {
+  std::string buffer(GrpcRenderService::kImageChunkBytes, '\0');
+  v1::ImageChunk chunk;
+  chunk.set_content_type(content_type);
+  chunk.set_total_bytes(total_bytes);
+  uint64_t sent_bytes = 0;
+  do {
+    if (context.IsCancelled()) return client_gone();
+    const uint64_t wanted = std::min<uint64_t>(buffer.size(), total_bytes - sent_bytes);
+    read(buffer.data(), wanted);
+    chunk.set_data(buffer.data(), wanted);
+    if (!writer.Write(chunk)) return client_gone();
+    chunk.Clear();
+    sent_bytes += wanted;
+  } while (sent_bytes < total_bytes);
+  return grpc::Status::OK;
+}
+
+/// Sends an output file as it is on disk.
 grpc::Status stream_file(const OutputFile& output, grpc::ServerContext& context,
                          grpc::ServerWriter<v1::ImageChunk>& writer) {
   const std::string name = output.path.filename().string();  // not the server's folders, in messages
@@ -41,24 +64,24 @@ grpc::Status stream_file(const OutputFile& output, grpc::ServerContext& context,
   // The size of the file opened (outputs are replaced by rename, so this one stays whole while it is read).
   const uint64_t total_bytes = static_cast<uint64_t>(file.tellg());
   file.seekg(0);
-
-  std::string buffer(GrpcRenderService::kImageChunkBytes, '\0');
-  v1::ImageChunk chunk;
-  chunk.set_content_type(output.content_type);
-  chunk.set_total_bytes(total_bytes);
-  uint64_t sent_bytes = 0;
-  do {
-    if (context.IsCancelled()) return client_gone();
-    const uint64_t wanted = std::min<uint64_t>(buffer.size(), total_bytes - sent_bytes);
-    file.read(buffer.data(), static_cast<std::streamsize>(wanted));
-    if (static_cast<uint64_t>(file.gcount()) != wanted)
+  const auto read = [&](char* into, uint64_t wanted) {
+    file.read(into, static_cast<std::streamsize>(wanted));
+    if (static_cast<uint64_t>(file.gcount()) != wanted) {
       throw ApiError(ErrorCode::internal, "cannot read the job's output " + name);
-    chunk.set_data(buffer.data(), wanted);
-    if (!writer.Write(chunk)) return client_gone();
-    chunk.Clear();
-    sent_bytes += wanted;
-  } while (sent_bytes < total_bytes);
-  return grpc::Status::OK;
+    }
+  };
+  return stream_chunks(output.content_type, total_bytes, read, context, writer);
+}
+
+/// Sends bytes made for this call (a preview made again).
+grpc::Status stream_bytes(const std::string& bytes, const std::string& content_type, grpc::ServerContext& context,
+                          grpc::ServerWriter<v1::ImageChunk>& writer) {
+  uint64_t at = 0;
+  const auto read = [&](char* into, uint64_t wanted) {
+    std::copy_n(bytes.data() + at, wanted, into);
+    at += wanted;
+  };
+  return stream_chunks(content_type, bytes.size(), read, context, writer);
 }
 
 }  // namespace
@@ -173,6 +196,14 @@ grpc::Status GrpcRenderService::ListJobs(grpc::ServerContext* context, const v1:
 grpc::Status GrpcRenderService::GetImage(grpc::ServerContext* context, const v1::GetImageRequest* request,
                                          grpc::ServerWriter<v1::ImageChunk>* writer) {
   return answer_call(backend_, token_, *context, [&] {
+    if (!request->view().empty() || request->has_exposure()) {
+      if (request->kind() != v1::OUTPUT_KIND_PREVIEW_PNG) {
+        throw ApiError(ErrorCode::invalid_argument, "view and exposure are for kind OUTPUT_KIND_PREVIEW_PNG only",
+                       request->view().empty() ? "exposure" : "view");
+      }
+      const OutputFile exr = backend_.output_file(request->job_id(), v1::OUTPUT_KIND_EXR);
+      return stream_bytes(preview_png_of(exr, request->view(), request->exposure()), "image/png", *context, *writer);
+    }
     return stream_file(backend_.output_file(request->job_id(), request->kind()), *context, *writer);
   });
 }

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "image/image_io.h"
+#include "server/core/preview_render.h"
 #include "server/http/http_errors.h"
 #include "server/http/http_handlers.h"
 #include "server/http/request_parsing.h"
@@ -23,7 +23,7 @@ namespace {
 
 constexpr size_t kChunkBytes = 256 << 10;
 
-float exposure_parameter(const std::string& text) {
+double exposure_parameter(const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
@@ -34,28 +34,7 @@ float exposure_parameter(const std::string& text) {
     throw ApiError(ErrorCode::invalid_argument,
                    "exposure: " + quote_request_text(text) + " is not a number of stops in [-64, 64]", "exposure");
   }
-  return float(value);
-}
-
-/// The preview of the job's EXR with `view` and `exposure`, encoded through a temporary file (the PNG writer
-/// writes files) that is removed before this returns.
-std::string preview_with(const OutputFile& exr, ViewTransform view, float exposure) {
-  static std::atomic<uint64_t> counter{0};
-  const std::filesystem::path temporary =
-      std::filesystem::temp_directory_path() /
-      ("dacrt-preview-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".png");
-  struct Remove {
-    std::filesystem::path path;
-    ~Remove() {
-      std::error_code ignored;
-      std::filesystem::remove(path, ignored);
-    }
-  } remove{temporary};
-  write_png_preview(temporary.string(), read_image(exr.path.string()), exposure, view);
-  std::ifstream in(temporary, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  return value;
 }
 
 }  // namespace
@@ -65,17 +44,12 @@ void handle_job_output(HttpContext& context, const httplib::Request& request, ht
   if (kind == v1::OUTPUT_KIND_PREVIEW_PNG) {
     check_query_parameters(request, {"view", "exposure"});
     if (request.has_param("view") || request.has_param("exposure")) {
-      ViewTransform view = ViewTransform::standard;
-      if (request.has_param("view")) {
-        try {
-          view = parse_view_transform(request.get_param_value("view"));
-        } catch (const std::invalid_argument& e) {
-          throw ApiError(ErrorCode::invalid_argument, e.what(), "view");
-        }
+      if (request.has_param("view") && request.get_param_value("view").empty()) {
+        throw ApiError(ErrorCode::invalid_argument, "view: empty (standard, filmic or reinhard)", "view");
       }
-      const float exposure = request.has_param("exposure") ? exposure_parameter(request.get_param_value("exposure")) : 0.f;
+      const double exposure = request.has_param("exposure") ? exposure_parameter(request.get_param_value("exposure")) : 0.0;
       const OutputFile exr = context.backend.output_file(checked_job_id(request), v1::OUTPUT_KIND_EXR);
-      response.set_content(preview_with(exr, view, exposure), "image/png");
+      response.set_content(preview_png_of(exr, request.get_param_value("view"), exposure), "image/png");
       return;
     }
   } else {

@@ -3,6 +3,8 @@
 #include <set>
 
 #include <httplib.h>
+#include <optional>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -103,6 +105,42 @@ TEST_F(GrpcOutputs, PreviewPngIsWhatHttpServesAndDecodes) {
   const ImageRGBA image = read_image_from_memory(png.data(), png.size(), "preview.png");
   EXPECT_EQ(image.width, 128);
   EXPECT_EQ(image.height, 128);
+}
+
+TEST_F(GrpcOutputs, PreviewWithViewAndExposureIsWhatHttpServesForTheSameQuery) {
+  const auto get_image = [&](v1::OutputKind kind, const std::string& view, std::optional<double> exposure,
+                             std::string* bytes, std::string* field) {
+    auto context = call_context();
+    v1::GetImageRequest request;
+    request.set_job_id(job_id());
+    request.set_kind(kind);
+    request.set_view(view);
+    if (exposure) request.set_exposure(*exposure);
+    auto reader = stub().GetImage(context.get(), request);
+    v1::ImageChunk chunk;
+    while (reader->Read(&chunk)) bytes->append(chunk.data());
+    const grpc::Status status = reader->Finish();
+    *field = trailing_metadata(*context, "dacrt-error-field");
+    return status;
+  };
+  std::string png, field, http_type;
+  ASSERT_TRUE(get_image(v1::OUTPUT_KIND_PREVIEW_PNG, "filmic", 1.5, &png, &field).ok()) << field;
+  const std::string http_png = http_get("/v1/jobs/" + job_id() + "/preview.png?view=filmic&exposure=1.5", &http_type);
+  EXPECT_TRUE(png == http_png) << png.size() << " bytes over gRPC, " << http_png.size() << " over HTTP";
+  std::string stored;
+  ASSERT_TRUE(get_image(v1::OUTPUT_KIND_PREVIEW_PNG, "", std::nullopt, &stored, &field).ok());
+  EXPECT_FALSE(stored == png) << "filmic at +1.5 stops is another image than the stored preview";
+
+  std::string ignored;
+  EXPECT_EQ(get_image(v1::OUTPUT_KIND_EXR, "filmic", std::nullopt, &ignored, &field).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(field, "view");
+  EXPECT_EQ(get_image(v1::OUTPUT_KIND_PREVIEW_PNG, "agx", std::nullopt, &ignored, &field).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(field, "view");
+  EXPECT_EQ(get_image(v1::OUTPUT_KIND_PREVIEW_PNG, "", 65.0, &ignored, &field).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(field, "exposure");
 }
 
 TEST_F(GrpcOutputs, StatisticsFileIsWhatHttpServesAndGetStatisticsAgrees) {
