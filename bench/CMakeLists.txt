@@ -24,3 +24,6 @@ add_library(dacrt::bench ALIAS dacrt_bench_core)
 add_executable(dacrt-bench main.cpp)
 target_link_libraries(dacrt-bench PRIVATE dacrt::bench)
 install(TARGETS dacrt-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The service memory soak (bench/soak).
+add_subdirectory(soak)
