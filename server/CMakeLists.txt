@@ -6,6 +6,7 @@ add_library(dacrt_service_core STATIC
   core/backend.cpp
   core/data_folder_lock.cpp
   core/durable_file.cpp
+  core/heap_policy.cpp
   core/ids.cpp
   core/job_listing.cpp
   core/job_outputs.cpp

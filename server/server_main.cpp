@@ -17,6 +17,7 @@
 #include <grpcpp/server.h>
 
 #include "server/core/backend.h"
+#include "server/core/heap_policy.h"
 #include "server/grpc/grpc_service.h"
 #include "server/http/http_server.h"
 #include "server/server_options.h"
@@ -71,6 +72,8 @@ int run_server(const ServerOptions& options, const sigset_t& stop_signals) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread: render buffers in mappings of their own, so that memory does not grow with the jobs.
+  dacrt::server::use_fixed_mmap_threshold();
   const std::vector<std::string> args(argv + 1, argv + argc);
   ServerOptions options;
   try {

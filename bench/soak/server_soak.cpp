@@ -187,7 +187,7 @@ class Server {
       dup2(fd, STDOUT_FILENO);
       dup2(fd, STDERR_FILENO);
       close_range(3, ~0U, 0);
-      execve(argv[0], argv.data(), environ);
+      execvp(argv[0], argv.data());  // a --wrap command is looked up in PATH
       _exit(127);
     }
     close(fd);
