@@ -28,3 +28,12 @@ add_test(NAME server.readme_walkthrough
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_walkthrough_test.sh $<TARGET_FILE:dacrt-server>
           ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/../shared)
 set_tests_properties(server.readme_walkthrough PROPERTIES LABELS "server" SKIP_RETURN_CODE 77)
+
+# A short run of the memory soak (bench/soak, README "Memory soak"): 300 small jobs over HTTP and gRPC from 24
+# clients, every one must succeed; it prints the server's resident memory. The growth limit here is loose (50 %
+# after job 100): the 10 % check over 5,000 jobs is the full soak's, run by hand (minutes).
+if(TARGET dacrt-server-soak)
+  add_test(NAME server.memory_soak_short
+    COMMAND $<TARGET_FILE:dacrt-server-soak> --jobs 300 --baseline-at 100 --report-every 100 --max-growth 0.5)
+  set_tests_properties(server.memory_soak_short PROPERTIES LABELS "server" TIMEOUT 120)
+endif()
