@@ -14,6 +14,49 @@ namespace {
 
 constexpr const char* kJobRecord = "job.json";
 
+/// What of a finished job stays parsed: the fields that listings (job_listing.h), retention (finished_at) and
+/// the store's own look-ups read.
+v1::Job slim_record(const v1::Job& job) {
+  v1::Job slim;
+  slim.set_id(job.id());
+  slim.set_state(job.state());
+  slim.set_created_at(job.created_at());
+  slim.set_queued_at(job.queued_at());
+  v1::RenderJob& spec = *slim.mutable_spec();
+  spec.set_scene_id(job.spec().scene_id());
+  spec.set_name(job.spec().name());
+  *spec.mutable_labels() = job.spec().labels();
+  spec.set_client_token(job.spec().client_token());
+  if (!job.history().empty()) *slim.add_history() = job.history(job.history_size() - 1);
+  return slim;
+}
+
+/// A finished job's record goes into its bytes (JobEntry::packed); an unfinished one stays as it is.
+void pack_if_finished(JobEntry& e) {
+  if (!is_final_state(e.job.state()) || !e.packed.empty()) return;
+  e.job.SerializeToString(&e.packed);
+  e.packed.shrink_to_fit();
+  v1::Job slim = slim_record(e.job);
+  e.job.Swap(&slim);  // the whole record's allocations go with `slim`
+}
+
+/// The whole record back in place (before a change).
+void unpack(JobEntry& e) {
+  if (e.packed.empty()) return;
+  v1::Job whole;
+  whole.ParseFromString(e.packed);
+  e.job.Swap(&whole);
+  std::string().swap(e.packed);
+}
+
+/// The whole record, as clients see it.
+v1::Job whole_record(const JobEntry& e) {
+  if (e.packed.empty()) return e.job;
+  v1::Job whole;
+  whole.ParseFromString(e.packed);
+  return whole;
+}
+
 }  // namespace
 
 bool is_final_state(v1::JobState state) {
@@ -98,7 +141,8 @@ JobStore::Recovered JobStore::recover() {
       ++recovered.cancelled;
     }
     if (!job.spec().client_token().empty()) by_token_[job.spec().client_token()] = job.id();
-    jobs_[job.id()] = entry;
+    pack_if_finished(*entry);
+    jobs_[entry->job.id()] = entry;
   }
   return recovered;
 }
@@ -107,7 +151,7 @@ std::optional<v1::Job> JobStore::find_by_token(const std::string& token) const {
   std::lock_guard lock(mutex_);
   const auto found = by_token_.find(token);
   if (found == by_token_.end()) return std::nullopt;
-  return jobs_.at(found->second)->job;
+  return whole_record(*jobs_.at(found->second));
 }
 
 void JobStore::insert(const v1::Job& job) {
@@ -131,7 +175,7 @@ std::shared_ptr<JobEntry> JobStore::entry(const std::string& id) const {
 JobSnapshot JobStore::snapshot(const std::string& id) const {
   std::lock_guard lock(mutex_);
   const std::shared_ptr<JobEntry> e = entry(id);
-  return {e->job, e->version};
+  return {whole_record(*e), e->version};
 }
 
 std::vector<v1::Job> JobStore::list(v1::JobState state, size_t limit) const {
@@ -145,7 +189,7 @@ std::vector<v1::Job> JobStore::list(v1::JobState state, size_t limit) const {
   if (limit > 0 && matching.size() > limit) matching.resize(limit);
   std::vector<v1::Job> out;
   out.reserve(matching.size());
-  for (const auto& e : matching) out.push_back(e->job);
+  for (const auto& e : matching) out.push_back(whole_record(*e));
   return out;
 }
 
@@ -162,7 +206,7 @@ v1::ListJobsResponse JobStore::page(const JobListing& listing) const {
   const size_t size = std::min(matching.size(), listing.page_size);
   std::partial_sort(matching.begin(), matching.begin() + std::ptrdiff_t(size), matching.end(),
                     [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (size_t i = 0; i < size; ++i) *response.add_jobs() = matching[i].second->job;
+  for (size_t i = 0; i < size; ++i) *response.add_jobs() = whole_record(*matching[i].second);
   if (matching.size() > size) response.set_next_page_token(page_token_after(response.jobs(int(size) - 1)));
   return response;
 }
@@ -209,7 +253,7 @@ JobSnapshot JobStore::wait_for_change(const std::string& id, uint64_t seen_versi
   std::unique_lock lock(mutex_);
   const std::shared_ptr<JobEntry> e = entry(id);
   changed_.wait_for(lock, timeout, [&] { return e->version > seen_version; });
-  return {e->job, e->version};
+  return {whole_record(*e), e->version};
 }
 
 v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntry&)>& change,
@@ -221,6 +265,7 @@ v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntr
   {
     std::lock_guard lock(mutex_);
     e = entry(id);
+    unpack(*e);
     changed = change(*e);
     if (changed) {
       ++e->version;
@@ -228,6 +273,7 @@ v1::Job JobStore::update(const std::string& id, const std::function<bool(JobEntr
     }
     after = e->job;
     version = e->version;
+    pack_if_finished(*e);
   }
   if (changed && durability == Durability::on_disk) write_record(*e, after, version);
   return after;

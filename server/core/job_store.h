@@ -35,7 +35,13 @@ struct JobControl {
 
 /// One job and what the store keeps about it beside the record.
 struct JobEntry {
+  /// The record; for a finished job only what listings, filters and retention read (id, state, times, scene,
+  /// name, labels, client token, the last state change), the whole record being in `packed`.
   v1::Job job;
+  /// A finished job's whole record, serialized: a server keeps every finished job it has not been told to remove,
+  /// and a parsed Job, with its dozens of small allocations, costs ~6 KB of resident memory where its bytes cost
+  /// ~1.5 KB (issue 10's 5,000-job soak). Empty while the job is unfinished.
+  std::string packed;
   uint64_t version = 1;   ///< raised by every change (JobSnapshot::version)
   std::chrono::steady_clock::time_point queued_since;  ///< submission or requeue, for Timings.queued_ms
   /// Replaced by a requeue, so that the stop of a cancelled run does not stop the next one.
