@@ -166,12 +166,28 @@ else
   echo "imported $base_tarball ($(du -h "$base_tarball" | cut -f1)) as localhost/debian:12 and :12-slim"
 fi
 
+# podman build with --isolation=chroot binds this machine's /dev read-only into every RUN step. Where /dev/null is
+# not the character device (a regular file left by some tool), each "> /dev/null" in a RUN step fails with
+# "Read-only file system" (apt-key does one, so apt-get update fails). Then podman builds in a mount namespace of
+# its own in which a real null device is bound over /dev/null; this machine's /dev is not changed.
+podman_build() {
+  if [ -c /dev/null ]; then
+    podman build "$@"
+    return
+  fi
+  echo "note: /dev/null is not a character device here; podman builds with a real one bound over it" >&2
+  rm -f "$cache/null"
+  mknod -m 666 "$cache/null" c 1 3
+  unshare --mount --propagation private -- /bin/sh -c 'mount --bind "$0" /dev/null && exec podman build "$@"' \
+    "$cache/null" "$@"
+}
+
 # ---------------------------------------------------------------------------------------------------------------
 step "build context (.dockerignore)"
 # What COPY . . really receives: the context as podman sends it, after .dockerignore.
 context_report=$(printf '%s\n' 'FROM localhost/debian:12-slim' 'COPY . /context' \
   'RUN echo CONTEXT-BEGIN && du -sk /context | cut -f1 && ls -A /context && echo CONTEXT-END' |
-  podman build --isolation=chroot --pull=never --layers=false --rm -t localhost/dacrt-context-check -f - . 2>&1) ||
+  podman_build --isolation=chroot --pull=never --layers=false --rm -t localhost/dacrt-context-check -f - . 2>&1) ||
   { echo "$context_report" >&2; fail "podman build of the context check failed"; }
 podman rmi -f localhost/dacrt-context-check > /dev/null 2>&1 || true
 context_listing=$(echo "$context_report" | sed -n '/^CONTEXT-BEGIN$/,/^CONTEXT-END$/p' | sed -e '1d' -e '$d')
@@ -189,7 +205,7 @@ case " $context_files " in *" build-"*) fail "a build-*/ folder is in the build 
 step "podman build -f docker/Dockerfile (both stages)"
 # --format docker: an OCI image would drop HEALTHCHECK. --pull=never: the FROM images are the local ones.
 # The full log goes to $cache/build.log; the steps and errors to the terminal.
-if ! podman build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
+if ! podman_build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
   -f docker/Dockerfile -t "$image" . 2>&1 | tee "$cache/build.log" |
   { grep -E '^(STEP|COMMIT|--> Using cache)|[Ee]rror' || true; }; then
   tail -n 40 "$cache/build.log" >&2
