@@ -1,17 +1,19 @@
 # dacrt-server in a container. Build from the repository root:
 #   docker build -f docker/Dockerfile -t dacrt-server .
 #   docker run --rm -p 8080:8080 -p 50051:50051 -v dacrt-data:/data dacrt-server
+# (podman: podman build --format docker ..., or the OCI format drops the HEALTHCHECK.)
 # The build stage runs the same commands as CI and the README (scripts/build.sh installs the Debian 12 packages
-# with scripts/install_dependencies.sh, then builds; scripts/run_tests.sh when RUN_TESTS=1); the runtime stage
-# holds only the two programs and the shared libraries they load (scripts/install_runtime_dependencies.sh, whose
-# list tests/server/runtime_dependencies_test.sh checks against the built binaries).
+# with scripts/install_dependencies.sh, then builds the two programs; with RUN_TESTS=1 scripts/run_tests.sh
+# builds everything and runs the suite); the runtime stage holds only the two programs and the shared libraries
+# they load (scripts/install_runtime_dependencies.sh, whose list tests/server/runtime_dependencies_test.sh checks
+# against the built binaries). scripts/test_docker_image.sh builds this image and starts its runtime stage.
 
 FROM debian:12 AS build
 ARG RUN_TESTS=0
 WORKDIR /src
 COPY . .
-RUN rm -rf build build-* && bash scripts/build.sh \
- && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; fi
+RUN rm -rf build build-* \
+ && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; else bash scripts/build.sh dacrt-server dacrt-render; fi
 
 FROM debian:12-slim AS runtime
 COPY scripts/install_runtime_dependencies.sh /tmp/scripts/

@@ -207,7 +207,7 @@ step "podman build -f docker/Dockerfile (both stages)"
 # The full log goes to $cache/build.log; the steps and errors to the terminal.
 if ! podman_build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
   -f docker/Dockerfile -t "$image" . 2>&1 | tee "$cache/build.log" |
-  { grep -E '^(STEP|COMMIT|--> Using cache)|[Ee]rror' || true; }; then
+  { grep -E '(^|\] )STEP|^--> Using cache|^COMMIT|^Error' || true; }; then
   tail -n 40 "$cache/build.log" >&2
   fail "podman build failed (log: $cache/build.log)"
 fi
@@ -231,7 +231,8 @@ root=$work/root
 mkdir "$root"
 container=$(podman create "$image")
 podman export "$container" | tar --numeric-owner -C "$root" -xf -
-podman rm "$container" > /dev/null
+# (podman rm complains that it cannot reach systemd for the HEALTHCHECK's timer, which create never made.)
+podman rm "$container" > /dev/null 2> "$work/podman-rm.err" || { cat "$work/podman-rm.err" >&2; fail "podman rm failed"; }
 container=""
 passwd_entry=$(awk -F: -v u="$user" '$1 == u || $3 == u' "$root/etc/passwd" | head -n 1)
 [ -n "$passwd_entry" ] || fail "user $user is not in the image's /etc/passwd"
@@ -328,7 +329,7 @@ step "upload a scene (POST /v1/scenes)"
 python3 - "$work/quad.glb" << 'EOF'
 import json, struct, sys
 positions = struct.pack("<12f", -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0)
-indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3) + b"\0\0"
+indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3)  # 60 bytes in all: chunks stay 4-byte aligned
 binary = positions + indices
 gltf = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
