@@ -75,12 +75,14 @@ remove_tree() { # never rm -rf a tree that still has something mounted in it
     rm -rf "$1"
   fi
 }
+# Whether process $1 runs (kill -0 also succeeds on a child that exited and is not reaped yet).
+alive() { [ -r "/proc/$1/status" ] && ! grep -q '^State:[[:space:]]*Z' "/proc/$1/status" 2>/dev/null; }
 cleanup() {
   local rc=$?
   trap - ERR
-  if [ -n "$server_pid" ] && kill -0 "$server_pid" 2>/dev/null; then
+  if [ -n "$server_pid" ] && alive "$server_pid"; then
     kill -TERM "$server_pid" 2>/dev/null || true
-    for _ in $(seq 1 100); do kill -0 "$server_pid" 2>/dev/null || break; sleep 0.1; done
+    for _ in $(seq 1 100); do alive "$server_pid" || break; sleep 0.1; done
     kill -KILL "$server_pid" 2>/dev/null || true
     wait "$server_pid" 2>/dev/null || true
   fi
@@ -283,7 +285,7 @@ unshare --net -- /bin/sh -c 'ip link set lo up && exec "$@"' sh \
 server_pid=$!
 for _ in $(seq 1 300); do # up to 30 s: a guard against a server that never listens
   grep -q "listening http=" "$work/server.out" && break
-  kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.out" >&2; fail "dacrt-server exited at start"; }
+  alive "$server_pid" || { cat "$work/server.out" >&2; fail "dacrt-server exited at start"; }
   sleep 0.1
 done
 grep -q "listening http=" "$work/server.out" || { cat "$work/server.out" >&2; fail "no listening line in 30 s"; }
@@ -382,8 +384,8 @@ echo "image.exr $(stat -c %s "$work/image.exr") bytes (OpenEXR), preview.png $(s
 step "stop with SIGTERM (as docker stop does)"
 kill -TERM "$server_pid"
 status=0
-for _ in $(seq 1 300); do kill -0 "$server_pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$server_pid" 2>/dev/null && fail "dacrt-server still runs 30 s after SIGTERM"
+for _ in $(seq 1 300); do alive "$server_pid" || break; sleep 0.1; done
+alive "$server_pid" && fail "dacrt-server still runs 30 s after SIGTERM"
 wait "$server_pid" || status=$?
 server_pid=""
 [ "$status" = 0 ] || { cat "$work/server.out" >&2; fail "dacrt-server exited with status $status after SIGTERM"; }
