@@ -15,9 +15,10 @@
 # ($DACRT_DOCKER_CACHE, default ~/.cache/dacrt-docker), the images in podman's storage. podman caches the build's
 # layers too, so a run with unchanged sources skips the compile.
 #
-# Usage: scripts/test_docker_image.sh [--refresh-base] [--no-cache]
+# Usage: scripts/test_docker_image.sh [--refresh-base] [--no-cache] [--no-build]
 #   --refresh-base  make the base images again (a new debootstrap)
 #   --no-cache      build every layer of docker/Dockerfile again (podman build --no-cache)
+#   --no-build      check the image built before ($DACRT_IMAGE) without building it
 # Environment: DACRT_IMAGE (default localhost/dacrt-server:latest), DACRT_DOCKER_CACHE, DACRT_DEBIAN_MIRROR
 # (default: the mirror of this machine's apt sources).
 set -euo pipefail
@@ -25,10 +26,12 @@ cd "$(dirname "$0")/.."
 
 refresh_base=0
 no_cache=()
+build=1
 for arg in "$@"; do
   case $arg in
     --refresh-base) refresh_base=1 ;;
     --no-cache) no_cache=(--no-cache) ;;
+    --no-build) build=0 ;;
     -h | --help) sed -n '2,/^set -euo/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "unknown argument: $arg (see --help)" >&2; exit 2 ;;
   esac
@@ -132,7 +135,9 @@ if [ "$refresh_base" = 1 ]; then
   podman rmi -f localhost/debian:12-slim localhost/debian:12 > /dev/null 2>&1 || true
   rm -f "$base_tarball"
 fi
-if podman image exists localhost/debian:12 && podman image exists localhost/debian:12-slim; then
+if [ "$build" = 0 ]; then
+  echo "skipped (--no-build)"
+elif podman image exists localhost/debian:12 && podman image exists localhost/debian:12-slim; then
   echo "cached: $(podman image inspect --format '{{.Id}} {{.Created}}' localhost/debian:12 | cut -c1-12,65-)"
 else
   if [ ! -s "$base_tarball" ]; then
@@ -186,6 +191,7 @@ podman_build() {
 
 # ---------------------------------------------------------------------------------------------------------------
 step "build context (.dockerignore)"
+if [ "$build" = 1 ]; then
 # What COPY . . really receives: the context as podman sends it, after .dockerignore.
 context_report=$(printf '%s\n' 'FROM localhost/debian:12-slim' 'COPY . /context' \
   'RUN echo CONTEXT-BEGIN && du -sk /context | cut -f1 && ls -A /context && echo CONTEXT-END' |
@@ -202,12 +208,17 @@ for unwanted in build out .git .venv; do
 done
 case " $context_files " in *" build-"*) fail "a build-*/ folder is in the build context: add it to .dockerignore" ;; esac
 [ "$context_kib" -lt 65536 ] || fail "the build context is $((context_kib / 1024)) MiB (over 64 MiB): what is not excluded?"
+else
+  echo "skipped (--no-build)"
+fi
 
 # ---------------------------------------------------------------------------------------------------------------
 step "podman build -f docker/Dockerfile (both stages)"
 # --format docker: an OCI image would drop HEALTHCHECK. --pull=never: the FROM images are the local ones.
 # The full log goes to $cache/build.log; the steps and errors to the terminal.
-if ! podman_build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
+if [ "$build" = 0 ]; then
+  echo "skipped (--no-build)"
+elif ! podman_build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
   -f docker/Dockerfile -t "$image" . 2>&1 | tee "$cache/build.log" |
   { grep -E '(^|\] )STEP|^--> Using cache|^COMMIT|^Error' || true; }; then
   tail -n 40 "$cache/build.log" >&2
