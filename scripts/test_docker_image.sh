@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds docker/Dockerfile for real and starts the image's runtime stage, where no Docker engine or registry is
 # at hand (a Debian 12 machine, as root): podman builds the image on base images made locally with debootstrap,
-# and since `podman run` needs cgroups that such a VM may lack, the runtime stage's files are exported to a folder
-# and its ENTRYPOINT is started there in a chroot, as the image's non-root user, with the image's environment and
+# and since `podman run` needs cgroups that such a VM may lack, the runtime stage is mounted (podman create,
+# podman mount) and its ENTRYPOINT started there in a chroot, as the image's non-root user, with the image's environment and
 # working folder, in a network namespace of its own (so its ports 8080 and 50051 are free). Then: GET /healthz,
 # the image's HEALTHCHECK command run as written, `dacrt-render --help`, a gRPC health check, an upload, a job
 # rendered to image.exr (checked to be an EXR) and preview.png, and a graceful SIGTERM. That proves the runtime
@@ -62,6 +62,7 @@ trap 'echo "FAIL [$step]: line $LINENO: \"$BASH_COMMAND\" exited with status $?"
 work=""
 container=""
 server_pid=""
+mounts=() # what this run mounted in the container's file system, in order
 mounted_under() { # the mount points under $1, deepest first
   awk -v p="$1/" 'index($2 "/", p) == 1 {print $2}' /proc/self/mounts | sort -r
 }
@@ -89,9 +90,17 @@ cleanup() {
     kill -KILL "$server_pid" 2>/dev/null || true
     wait "$server_pid" 2>/dev/null || true
   fi
-  [ -n "$container" ] && podman rm -f "$container" > /dev/null 2>&1 || true
+  local i
+  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
+    umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" || echo "WARNING: cannot unmount ${mounts[i]}" >&2
+  done
+  # (podman rm says it cannot reach systemd to remove the HEALTHCHECK's timer, which create never made.)
+  if [ -n "$container" ]; then
+    podman umount "$container" > /dev/null 2>&1 || true
+    podman rm -f "$container" > /dev/null 2>&1 || echo "WARNING: podman rm -f $container failed" >&2
+  fi
   remove_tree "$work"
-  if [ "$rc" -eq 0 ]; then echo "PASS: $image built and checked in $((SECONDS - started)) s" >&2; fi
+  if [ "$rc" -eq 0 ]; then echo "PASS: $image checked in $((SECONDS - started)) s" >&2; fi
   exit "$rc"
 }
 trap cleanup EXIT
@@ -228,7 +237,7 @@ podman image exists "$image" || fail "no image $image after the build"
 echo "image $image: $(podman image inspect --format '{{.Id}}' "$image" | cut -c1-12), $(podman image inspect --format '{{.Size}}' "$image" | awk '{printf "%.0f MB", $1 / 1e6}')"
 
 # ---------------------------------------------------------------------------------------------------------------
-step "export the runtime stage to a folder"
+step "mount the runtime stage's files (podman create, podman mount)"
 config=$(podman image inspect --format '{{json .Config}}' "$image")
 healthcheck=$(podman image inspect --format '{{json .HealthCheck}}' "$image")
 mapfile -t entrypoint < <(echo "$config" | jq -r '((.Entrypoint // []) + (.Cmd // []))[]')
@@ -240,24 +249,24 @@ workdir=$(echo "$config" | jq -r '.WorkingDir // ""')
 echo "entrypoint: ${entrypoint[*]}; user: $user; workdir: ${workdir:-/}; env: ${environment[*]}"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/dacrt-image-test.XXXXXX")
-root=$work/root
-mkdir "$root"
+# The container's file system as podman mounts it (the image's layers plus an empty upper layer that takes what
+# the test writes; podman rm drops it): no copy of the image's 1 GB.
 container=$(podman create "$image")
-podman export "$container" | tar --numeric-owner -C "$root" -xf -
-# (podman rm complains that it cannot reach systemd for the HEALTHCHECK's timer, which create never made.)
-podman rm "$container" > /dev/null 2> "$work/podman-rm.err" || { cat "$work/podman-rm.err" >&2; fail "podman rm failed"; }
-container=""
+root=$(podman mount "$container")
+[ -x "$root/usr/local/bin/dacrt-server" ] || fail "no /usr/local/bin/dacrt-server in the image"
 passwd_entry=$(awk -F: -v u="$user" '$1 == u || $3 == u' "$root/etc/passwd" | head -n 1)
 [ -n "$passwd_entry" ] || fail "user $user is not in the image's /etc/passwd"
 uid=$(echo "$passwd_entry" | cut -d: -f3)
 gid=$(echo "$passwd_entry" | cut -d: -f4)
 home=$(echo "$passwd_entry" | cut -d: -f6)
 [ "$uid" != 0 ] && [ "$gid" != 0 ] || fail "user $user is root ($passwd_entry)"
-echo "exported $(du -sh "$root" | cut -f1) to $root; user $user is $uid:$gid, home $home"
+echo "container $(echo "$container" | cut -c1-12) mounted at $root; user $user is $uid:$gid, home $home"
 
 # The kernel file systems a container gets: /proc, a private /dev with the usual nodes, /dev/shm.
 mount -t proc proc "$root/proc"
+mounts+=("$root/proc")
 mount -t tmpfs -o mode=755,nosuid,size=1m dev "$root/dev"
+mounts+=("$root/dev")
 for node in null:1:3 zero:1:5 full:1:7 random:1:8 urandom:1:9 tty:5:0; do
   IFS=: read -r name major minor <<< "$node"
   mknod -m 666 "$root/dev/$name" c "$major" "$minor"
@@ -268,6 +277,7 @@ ln -s /proc/self/fd/1 "$root/dev/stdout"
 ln -s /proc/self/fd/2 "$root/dev/stderr"
 mkdir "$root/dev/shm"
 mount -t tmpfs -o mode=1777,nosuid,nodev,size=64m shm "$root/dev/shm"
+mounts+=("$root/dev/shm")
 
 # in_image [--net] COMMAND...: runs COMMAND in the chroot as the image's user, with only the image's environment,
 # in the image's working folder; --net joins the server's network namespace.
