@@ -94,10 +94,11 @@ cleanup() {
   for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
     umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" || echo "WARNING: cannot unmount ${mounts[i]}" >&2
   done
-  # (podman rm says it cannot reach systemd to remove the HEALTHCHECK's timer, which create never made.)
+  # -v: the anonymous volume create made for VOLUME /data. (podman rm says it cannot reach systemd to remove the
+  # HEALTHCHECK's timer, which create never made.)
   if [ -n "$container" ]; then
     podman umount "$container" > /dev/null 2>&1 || true
-    podman rm -f "$container" > /dev/null 2>&1 || echo "WARNING: podman rm -f $container failed" >&2
+    podman rm -f -v "$container" > /dev/null 2>&1 || echo "WARNING: podman rm -f -v $container failed" >&2
   fi
   remove_tree "$work"
   if [ "$rc" -eq 0 ]; then echo "PASS: $image checked in $((SECONDS - started)) s" >&2; fi
