@@ -3,6 +3,7 @@ add_library(dacrt_image STATIC
   image_io.cpp
   image_write.cpp
   image_metrics.cpp
+  image_downsample.cpp
   image_validation.cpp
   atomic_file_write.cpp
 )

@@ -81,7 +81,18 @@ void hash_scene_content(Sha256& hash, const RenderScene& scene) {
   hash_vector(hash, scene.normals);
   hash_vector(hash, scene.uvs);
   hash_vector(hash, scene.triangle_material);
+  for (const std::vector<float>& set : scene.extra_uvs) hash_vector(hash, set);
+  hash_vector(hash, scene.colors);
+  hash_ints(hash, {int32_t(scene.cull_back_faces)});
   for (const Material& m : scene.materials) {
+    for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                                    &m.emissive_texture, &m.transmission_texture}) {
+      const TextureSampling& s = slot->sampling;
+      hash_ints(hash, {slot->tex_coord, int32_t(s.wrap_s), int32_t(s.wrap_t), int32_t(s.mag), int32_t(s.min),
+                       int32_t(s.mipmaps), int32_t(s.between_levels)});
+      for (const float x : slot->transform.m) hash_floats(hash, {x});
+    }
+    hash_ints(hash, {int32_t(m.unlit)});
     hash_floats(hash, {m.base_color[0], m.base_color[1], m.base_color[2], m.base_color[3], m.metallic,
                        m.roughness, m.normal_scale, m.emissive[0], m.emissive[1], m.emissive[2],
                        m.emissive_strength, m.alpha_cutoff, m.transmission, m.ior});

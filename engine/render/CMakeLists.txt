@@ -6,6 +6,7 @@ add_library(dacrt_render STATIC
   bsdf.cpp
   specular_albedo.cpp
   surface.cpp
+  texture_lookup.cpp
   lights.cpp
   environment.cpp
   camera.cpp

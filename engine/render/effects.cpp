@@ -13,6 +13,7 @@ bool rgb_black(const float* c) { return !(c[0] > 0.f || c[1] > 0.f || c[2] > 0.f
 /// grazing angles (Schlick's (1 - cos)^5 even for a black base colour), the dielectric lobe reflects whenever
 /// its IOR differs from 1, and its diffuse/transmission part needs a non-black base colour.
 bool can_scatter(const Material& m) {
+  if (m.unlit) return false;  // KHR_materials_unlit: shows its colour, reflects nothing
   const bool metal_part = m.metallic > 0.f;
   const bool dielectric_part = m.metallic < 1.f || m.metallic_roughness_texture.present();
   return metal_part || (dielectric_part && (m.ior != 1.f || !rgb_black(m.base_color)));
@@ -37,7 +38,7 @@ std::string plural(size_t n, const std::string& word) {
 struct SceneFacts {
   size_t punctual = 0;            ///< lights with non-zero intensity and colour
   size_t emissive_triangles = 0;  ///< non-degenerate triangles of emissive materials
-  size_t scattering_materials = 0, transmissive = 0, cutting = 0, textured = 0, normal_mapped = 0;
+  size_t scattering_materials = 0, transmissive = 0, cutting = 0, culled = 0, textured = 0, normal_mapped = 0;
   size_t used_materials = 0;
 };
 
@@ -57,6 +58,7 @@ SceneFacts gather(const RenderScene& scene) {
     if (can_scatter(m)) ++f.scattering_materials;
     if (m.transmission > 0.f && (m.metallic < 1.f || m.metallic_roughness_texture.present())) ++f.transmissive;
     if (can_cut(m)) ++f.cutting;
+    if (scene.culls_back_of(m)) ++f.culled;
     if (m.base_color_texture.present() || m.metallic_roughness_texture.present() || m.normal_texture.present() ||
         m.emissive_texture.present() || m.transmission_texture.present()) {
       ++f.textured;
@@ -131,10 +133,13 @@ EffectSet analyze_effects(const RenderScene& scene, const RenderSettings& settin
                           : (bounces ? plural(f.transmissive, "transmissive material")
                                      : "transmissive materials, but no bounces: " + depth_reason);
 
-  e.alpha_test = f.cutting > 0;
-  const std::string alpha_reason =
-      e.alpha_test ? plural(f.cutting, "MASK/BLEND material") + " that can cut away"
-                   : "no MASK/BLEND material can cut away (opaque, or alpha never below the cutoff)";
+  // Back-face culling of single-sided glTF materials goes through the same continuation rays as cut-outs, so
+  // that it is the renderer's, identical for every tracer.
+  e.alpha_test = f.cutting + f.culled > 0;
+  std::string alpha_reason =
+      f.cutting > 0 ? plural(f.cutting, "MASK/BLEND material") + " that can cut away"
+                    : "no MASK/BLEND material can cut away (opaque, or alpha never below the cutoff)";
+  if (f.culled > 0) alpha_reason += "; " + plural(f.culled, "single-sided material") + " culled from behind";
 
   e.textures = f.textured > 0;
   const std::string texture_reason = e.textures ? plural(f.textured, "textured material") : "no material has a texture";

@@ -27,6 +27,123 @@ bool nonzero_finite(const Vec3f& n) { return is_finite(n) && dot(n, n) > 0.f; }
 
 }  // namespace
 
+namespace {
+
+/// Whether any slot of the materials reads the texture with mipmaps (the only users of coarser levels).
+std::vector<uint8_t> textures_with_mipmaps(const RenderScene& scene) {
+  std::vector<uint8_t> mipmapped(scene.textures.size(), 0);
+  for (const Material& m : scene.materials) {
+    for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                                    &m.emissive_texture, &m.transmission_texture}) {
+      if (slot->present() && slot->sampling.mipmaps) mipmapped[size_t(slot->texture)] = 1;
+    }
+  }
+  return mipmapped;
+}
+
+}  // namespace
+
+SurfaceShader::SurfaceShader(const RenderScene& scene, const SurfaceFeatures& features)
+    : scene_(scene), features_(features) {
+  if (features_.textures || features_.normal_mapping) {
+    const std::vector<uint8_t> mipmapped = textures_with_mipmaps(scene);
+    pyramids_.reserve(scene.textures.size());
+    for (size_t i = 0; i < scene.textures.size(); ++i) pyramids_.emplace_back(scene.textures[i], mipmapped[i] != 0);
+  }
+  pass_through_.reserve(scene.materials.size());
+  for (const Material& m : scene.materials) {
+    pass_through_.push_back(m.alpha_mode != AlphaMode::opaque || scene.culls_back_of(m));
+  }
+}
+
+bool SurfaceShader::may_pass_through(uint32_t triangle) const {
+  return pass_through_[scene_.triangle_material[triangle]] != 0;
+}
+
+bool SurfaceShader::culled(const SurfaceHit& h, const Vec3f& d) const {
+  return scene_.culls_back_of(*h.material) && dot(d, h.ng) > 0.f;
+}
+
+void SurfaceShader::set_footprint(SurfaceHit& h, const Vec3f& origin, const Vec3f& dx, const Vec3f& dy) const {
+  const TriangleMesh& mesh = scene_.mesh;
+  const Vec3f a = mesh.vertex(h.triangle, 0);
+  const Vec3f e1 = mesh.vertex(h.triangle, 1) - a, e2 = mesh.vertex(h.triangle, 2) - a;
+  const float d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
+  const float det = d00 * d11 - d01 * d01;
+  if (!(det > 0.f) || !std::isfinite(det)) return;
+  const float plane = dot(h.ng, h.p - origin);
+  auto barycentric_step = [&](const Vec3f& dir, float& db1, float& db2) {
+    const float denom = dot(h.ng, dir);
+    if (!(std::fabs(denom) > 0.f)) return false;
+    const float t = plane / denom;
+    const Vec3f dp = origin + dir * t - h.p;
+    const float r1 = dot(dp, e1), r2 = dot(dp, e2);
+    db1 = (d11 * r1 - d01 * r2) / det;
+    db2 = (d00 * r2 - d01 * r1) / det;
+    return std::isfinite(db1) && std::isfinite(db2);
+  };
+  float b1x, b2x, b1y, b2y;
+  if (barycentric_step(dx, b1x, b2x) && barycentric_step(dy, b1y, b2y)) {
+    h.db1dx = b1x;
+    h.db2dx = b2x;
+    h.db1dy = b1y;
+    h.db2dy = b2y;
+  }
+}
+
+void SurfaceShader::slot_uv(const TextureSlot& slot, const SurfaceHit& h, float& u, float& v,
+                            UvDerivatives& d) const {
+  const std::vector<float>* set = scene_.uv_set(slot.tex_coord);
+  u = v = 0.f;
+  d = {};
+  if (set == nullptr) return;
+  const uint32_t* idx = &scene_.mesh.indices[3 * size_t(h.triangle)];
+  const float* uv = set->data();
+  const float u0 = uv[2 * idx[0]], v0 = uv[2 * idx[0] + 1];
+  const float du1 = uv[2 * idx[1]] - u0, dv1 = uv[2 * idx[1] + 1] - v0;
+  const float du2 = uv[2 * idx[2]] - u0, dv2 = uv[2 * idx[2] + 1] - v0;
+  u = u0 + h.b1 * du1 + h.b2 * du2;
+  v = v0 + h.b1 * dv1 + h.b2 * dv2;
+  d = {du1 * h.db1dx + du2 * h.db2dx, dv1 * h.db1dx + dv2 * h.db2dx, du1 * h.db1dy + du2 * h.db2dy,
+       dv1 * h.db1dy + dv2 * h.db2dy};
+}
+
+Rgba SurfaceShader::lookup(const TextureSlot& slot, const SurfaceHit& h) const {
+  float u, v;
+  UvDerivatives d;
+  slot_uv(slot, h, u, v, d);
+  if (!slot.transform.is_identity()) {
+    slot.transform.apply(u, v);
+    slot.transform.apply_to_difference(d.dudx, d.dvdx);
+    slot.transform.apply_to_difference(d.dudy, d.dvdy);
+  }
+  return sample_texture(pyramids_[size_t(slot.texture)], slot.sampling, u, v, d);
+}
+
+Rgba SurfaceShader::vertex_color(const SurfaceHit& h) const {
+  if (scene_.colors.empty()) return {1.f, 1.f, 1.f, 1.f};
+  const uint32_t* idx = &scene_.mesh.indices[3 * size_t(h.triangle)];
+  const float b0 = 1.f - h.b1 - h.b2;
+  const float* c = scene_.colors.data();
+  Rgba out;
+  for (size_t k = 0; k < 4; ++k) {
+    out[k] = b0 * c[4 * idx[0] + k] + h.b1 * c[4 * idx[1] + k] + h.b2 * c[4 * idx[2] + k];
+  }
+  return out;
+}
+
+Vec3f SurfaceShader::unlit_color(const SurfaceHit& h) const {
+  const Material& m = *h.material;
+  Vec3f base{m.base_color[0], m.base_color[1], m.base_color[2]};
+  if (features_.textures && m.base_color_texture.present()) {
+    const Rgba t = lookup(m.base_color_texture, h);
+    base = hadamard(base, {t[0], t[1], t[2]});
+  }
+  const Rgba c = vertex_color(h);
+  base = hadamard(base, {c[0], c[1], c[2]});
+  return {clamp01(base.x), clamp01(base.y), clamp01(base.z)};
+}
+
 void SurfaceShader::interpolate_uv(SurfaceHit& h) const {
   if (scene_.uvs.empty()) return;
   const uint32_t* idx = &scene_.mesh.indices[3 * size_t(h.triangle)];
@@ -119,16 +236,20 @@ Vec3f SurfaceShader::interpolated_normal(const SurfaceHit& h) const {
 }
 
 Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
-  if (scene_.uvs.empty()) return n;
   const Material& m = *h.material;
+  // The tangent frame follows the UV set the normal texture reads (its transform's rotation is not applied
+  // to the frame).
+  const std::vector<float>* set = scene_.uv_set(m.normal_texture.tex_coord);
+  if (set == nullptr) return n;
+  const std::vector<float>& uvs = *set;
   const TriangleMesh& mesh = scene_.mesh;
   const uint32_t* idx = &mesh.indices[3 * size_t(h.triangle)];
   const Vec3f dp1 = mesh.positions[idx[1]] - mesh.positions[idx[0]];
   const Vec3f dp2 = mesh.positions[idx[2]] - mesh.positions[idx[0]];
-  const float du1 = scene_.uvs[2 * idx[1]] - scene_.uvs[2 * idx[0]];
-  const float dv1 = scene_.uvs[2 * idx[1] + 1] - scene_.uvs[2 * idx[0] + 1];
-  const float du2 = scene_.uvs[2 * idx[2]] - scene_.uvs[2 * idx[0]];
-  const float dv2 = scene_.uvs[2 * idx[2] + 1] - scene_.uvs[2 * idx[0] + 1];
+  const float du1 = uvs[2 * idx[1]] - uvs[2 * idx[0]];
+  const float dv1 = uvs[2 * idx[1] + 1] - uvs[2 * idx[0] + 1];
+  const float du2 = uvs[2 * idx[2]] - uvs[2 * idx[0]];
+  const float dv2 = uvs[2 * idx[2] + 1] - uvs[2 * idx[0] + 1];
   const float det = du1 * dv2 - du2 * dv1;
   if (!(std::fabs(det) > 0.f)) return n;  // UVs without area: no tangent frame, keep the interpolated normal
   // The tangent is dp/du and the bitangent the image's "up", -dp/dv: glTF's v axis points down the image
@@ -140,7 +261,7 @@ Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
   t = normalize(t);
   Vec3f b = cross(n, t);
   if (dot(b, dpdv) > 0.f) b = -b;  // mirrored UVs
-  const Rgba tex = sample_bilinear(scene_.textures[m.normal_texture.texture], h.u, h.v);
+  const Rgba tex = lookup(m.normal_texture, h);
   const float x = (2.f * tex[0] - 1.f) * m.normal_scale;
   const float y = (2.f * tex[1] - 1.f) * m.normal_scale;
   const float z = 2.f * tex[2] - 1.f;
@@ -152,10 +273,8 @@ Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
 
 float SurfaceShader::alpha(const SurfaceHit& h) const {
   const Material& m = *h.material;
-  float a = m.base_color[3];
-  if (features_.textures && m.base_color_texture.present()) {
-    a *= sample_bilinear(scene_.textures[m.base_color_texture.texture], h.u, h.v)[3];
-  }
+  float a = m.base_color[3] * vertex_color(h)[3];
+  if (features_.textures && m.base_color_texture.present()) a *= lookup(m.base_color_texture, h)[3];
   return clamp01(a);
 }
 
@@ -181,18 +300,19 @@ BsdfParams SurfaceShader::bsdf_params(const SurfaceHit& h) const {
   float metallic = m.metallic, roughness = m.roughness, transmission = m.transmission;
   if (features_.textures) {
     if (m.base_color_texture.present()) {
-      const Rgba t = sample_bilinear(scene_.textures[m.base_color_texture.texture], h.u, h.v);
+      const Rgba t = lookup(m.base_color_texture, h);
       base = hadamard(base, {t[0], t[1], t[2]});
     }
     if (m.metallic_roughness_texture.present()) {
-      const Rgba t = sample_bilinear(scene_.textures[m.metallic_roughness_texture.texture], h.u, h.v);
+      const Rgba t = lookup(m.metallic_roughness_texture, h);
       roughness *= t[1];
       metallic *= t[2];
     }
-    if (m.transmission_texture.present()) {
-      transmission *= sample_bilinear(scene_.textures[m.transmission_texture.texture], h.u, h.v)[0];
-    }
+    if (m.transmission_texture.present()) transmission *= lookup(m.transmission_texture, h)[0];
   }
+  // glTF 2.0 "Metallic-Roughness Material": COLOR_0 multiplies the base colour.
+  const Rgba vertex = vertex_color(h);
+  base = hadamard(base, {vertex[0], vertex[1], vertex[2]});
   p.base_color = {clamp01(base.x), clamp01(base.y), clamp01(base.z)};
   p.metallic = clamp01(metallic);
   p.roughness = clamp01(roughness);
@@ -207,7 +327,7 @@ Vec3f SurfaceShader::emission(const SurfaceHit& h) const {
   Vec3f e = Vec3f{std::fmax(0.f, m.emissive[0]), std::fmax(0.f, m.emissive[1]), std::fmax(0.f, m.emissive[2])} *
             m.emissive_strength;
   if (features_.textures && m.emissive_texture.present()) {
-    const Rgba t = sample_bilinear(scene_.textures[m.emissive_texture.texture], h.u, h.v);
+    const Rgba t = lookup(m.emissive_texture, h);
     e = hadamard(e, {std::fmax(0.f, t[0]), std::fmax(0.f, t[1]), std::fmax(0.f, t[2])});
   }
   return is_finite(e) ? e : Vec3f{};
@@ -228,6 +348,16 @@ void validate_render_scene(const RenderScene& scene) {
   if (!scene.uvs.empty() && scene.uvs.size() != 2 * vertices) {
     throw SceneError(where + std::to_string(scene.uvs.size()) + " UV values for " + std::to_string(vertices) +
                      " vertices (2 per vertex expected)");
+  }
+  for (size_t k = 0; k < scene.extra_uvs.size(); ++k) {
+    if (!scene.extra_uvs[k].empty() && scene.extra_uvs[k].size() != 2 * vertices) {
+      throw SceneError(where + std::to_string(scene.extra_uvs[k].size()) + " TEXCOORD_" + std::to_string(k + 1) +
+                       " values for " + std::to_string(vertices) + " vertices (2 per vertex expected)");
+    }
+  }
+  if (!scene.colors.empty() && scene.colors.size() != 4 * vertices) {
+    throw SceneError(where + std::to_string(scene.colors.size()) + " COLOR_0 values for " + std::to_string(vertices) +
+                     " vertices (4 per vertex expected)");
   }
   if (scene.materials.empty()) throw SceneError(where + "no materials");
   if (scene.triangle_material.size() != triangles) {
@@ -257,6 +387,12 @@ void validate_render_scene(const RenderScene& scene) {
       if (slot->texture >= 0 && size_t(slot->texture) >= scene.textures.size()) {
         throw SceneError(where + name + " names texture " + std::to_string(slot->texture) + " of " +
                          std::to_string(scene.textures.size()));
+      }
+      if (slot->texture >= 0 && slot->tex_coord < 0) {
+        throw SceneError(where + name + " reads TEXCOORD_" + std::to_string(slot->tex_coord));
+      }
+      for (float x : slot->transform.m) {
+        if (!std::isfinite(x)) throw SceneError(where + name + " has a non-finite texture transform");
       }
     }
     if (!(std::isfinite(m.ior) && m.ior > 0.f)) {

@@ -1,7 +1,6 @@
 #pragma once
-// Bilinear texture lookups with repeat wrapping (glTF's default sampler: REPEAT in s and t, linear filtering).
-// glTF UVs have their origin at the top-left of the image (spec 3.7.2.1), which is row 0 of an ImageRGBA, so no
-// flip is needed.
+// Bilinear lookups with repeat wrapping, for the environment map (latitude-longitude, clamped at the poles).
+// Material textures go through texture_lookup.h, which applies their glTF samplers and mip levels.
 
 #include <array>
 #include <cmath>

@@ -126,6 +126,19 @@ void WavefrontIntegrator::generate_camera_rays(uint64_t first, size_t count) {
   });
 }
 
+void WavefrontIntegrator::set_camera_footprint(SurfaceHit& h, uint32_t path) const {
+  // The differentials of the pixel's centre (the jitter moves a ray within its pixel, not the footprint):
+  // the directions through the next pixel to the right and below, from the eye, which is also where every
+  // continuation of a camera ray starts its line.
+  const uint64_t pixel = (wave_first_ + path) % pixels_;
+  const float x = float(pixel % uint64_t(c_.settings.width)) + 0.5f;
+  const float y = float(pixel / uint64_t(c_.settings.width)) + 0.5f;
+  const Vec3f centre = c_.camera.direction(x, y);
+  const Vec3f d = normalize(h.p - c_.camera.eye());
+  c_.shader.set_footprint(h, c_.camera.eye(), d + (c_.camera.direction(x + 1.f, y) - centre),
+                          d + (c_.camera.direction(x, y + 1.f) - centre));
+}
+
 void WavefrontIntegrator::render_wave(uint64_t first, size_t count, uint64_t wave, WaveFilm& film) {
   wave_first_ = first;
   const EffectSet& fx = c_.effects;
@@ -219,7 +232,6 @@ void WavefrontIntegrator::compact_live_paths() {
 double WavefrontIntegrator::continue_through_cutouts(int bounce, BounceStatistics& stats) {
   double traced = 0.0;
   const SurfaceShader& shader = c_.shader;
-  const RenderScene& scene = shader.scene();
   const size_t n = rays_.size();
   // The first layer tests every hit; later layers only the rays that were just continued.
   list_.resize(n);
@@ -231,9 +243,12 @@ double WavefrontIntegrator::continue_through_cutouts(int bounce, BounceStatistic
       for (size_t j = begin; j < end; ++j) {
         const uint32_t i = list_[j];
         if (!hits_.hit(i)) continue;
-        if (scene.material_of(hits_.prim[i]).alpha_mode == AlphaMode::opaque) continue;
-        const SurfaceHit h = shader.hit(hits_.prim[i], rays_.origin(i), rays_.direction(i), hits_.t[i], false);
-        flags_[j] = shader.cut_out(h, random(states_[i].path, bounce).uniform(Dim::alpha_layers, uint32_t(layer)));
+        if (!shader.may_pass_through(hits_.prim[i])) continue;
+        const Vec3f d = rays_.direction(i);
+        const SurfaceHit h = shader.hit(hits_.prim[i], rays_.origin(i), d, hits_.t[i], false);
+        // A culled back face (glTF doubleSided false) is passed like a cut-out, before its alpha is read.
+        flags_[j] = shader.culled(h, d) ||
+                    shader.cut_out(h, random(states_[i].path, bounce).uniform(Dim::alpha_layers, uint32_t(layer)));
       }
     });
     std::vector<uint32_t> positions;
@@ -283,9 +298,9 @@ double WavefrontIntegrator::trace_shadows(int bounce, BounceStatistics& stats) {
 double WavefrontIntegrator::resolve_cutout_shadows(int bounce, BounceStatistics& stats) {
   double traced = 0.0;
   // Any-hit cannot ask whether a blocker is cut away, so the blocked rays are traced again, closest hit first,
-  // layer by layer: a cut-away blocker lets the ray continue behind it, any other blocker keeps it occluded.
+  // layer by layer: a cut-away blocker (or a culled back face) lets the ray continue behind it, any other
+  // blocker keeps it occluded.
   const SurfaceShader& shader = c_.shader;
-  const RenderScene& scene = shader.scene();
   list_.clear();
   for (size_t j = 0; j < occluded_.size(); ++j) {
     if (occluded_[j]) list_.push_back(static_cast<uint32_t>(j));
@@ -307,12 +322,12 @@ double WavefrontIntegrator::resolve_cutout_shadows(int bounce, BounceStatistics&
           continue;
         }
         const uint32_t triangle = scratch_hits_.prim[k];
-        if (scene.material_of(triangle).alpha_mode == AlphaMode::opaque) continue;
+        if (!shader.may_pass_through(triangle)) continue;
         const float t = scratch_hits_.t[k];
         const Vec3f d = scratch_rays_.direction(k);
         const SurfaceHit h = shader.hit(triangle, scratch_rays_.origin(k), d, t, false);
         const float u = random(shadow_path_[j], bounce).uniform(Dim::shadow_alpha_layers, uint32_t(layer));
-        if (!shader.cut_out(h, u)) continue;
+        if (!shader.culled(h, d) && !shader.cut_out(h, u)) continue;
         const float tmax = scratch_rays_.tmax[k] == kInfinity ? kInfinity : std::fmax(0.f, scratch_rays_.tmax[k] - t);
         shadow_rays_.set(j, past_the_surface(h, d), d, 0.f, tmax);
         flags_[k] = 1;
@@ -366,10 +381,25 @@ void WavefrontIntegrator::shade(int bounce, WaveFilm& film, Counters& counters) 
       }
       const uint32_t triangle = hits_.prim[i];
       const float t = hits_.t[i];
-      const SurfaceHit h = shader.hit(triangle, rays_.origin(i), d, t);
+      SurfaceHit h = shader.hit(triangle, rays_.origin(i), d, t);
+      if (bounce == 0) {
+        film.covered[s.path] = 1;
+        if (shader.features().textures) set_camera_footprint(h, s.path);
+      }
       const Vec3f wo = -d;
-      if (bounce == 0) film.covered[s.path] = 1;
       const PathRandom rng = random(s.path, bounce);
+
+      if (h.material->unlit) {
+        // KHR_materials_unlit: the surface shows its colour whatever the lighting, and reflects nothing.
+        const Vec3f color = shader.unlit_color(h);
+        add(s.path, hadamard(s.throughput, color));
+        if (aovs) {
+          film.albedo[s.path] = color;
+          film.normal[s.path] = dot(wo, h.ng) > 0.f ? h.ng : -h.ng;
+          film.depth[s.path] = s.travelled + t;
+        }
+        continue;
+      }
 
       if (fx.emission && h.material->is_emissive()) {
         const float cos_emit = emitting_cosine(h, wo);

@@ -101,6 +101,8 @@ class WavefrontIntegrator {
   struct Counters;
 
   void generate_camera_rays(uint64_t first, size_t count);
+  /// The texture footprint of a camera ray's hit (bounce 0), from the pixel's ray differentials.
+  void set_camera_footprint(SurfaceHit& h, uint32_t path) const;
   /// The tracer's calls, followed by RenderCancelled if the cancel flag was raised meanwhile: a call that
   /// stopped early returned garbage, which must not reach the film.
   TraceStats trace_closest(const RayStream& rays, HitStream& hits);

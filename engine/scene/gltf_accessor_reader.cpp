@@ -235,11 +235,12 @@ float decode_component(const unsigned char* p, int component_type, bool normaliz
   }
 }
 
-/// The checked layout of an accessor of `components`-vectors (VEC2 or VEC3) whose component type the caller
+/// The checked layout of an accessor of `components`-vectors (VEC2, VEC3 or VEC4) whose component type the caller
 /// has checked. Called before anything is allocated for the elements, so a huge count fails here first.
 AccessorLayout vector_layout(const tinygltf::Model& model, const tinygltf::Accessor& accessor, int components,
                              const char* attribute, const std::string& what) {
-  const int expected_type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+  const int expected_type =
+      components == 2 ? TINYGLTF_TYPE_VEC2 : (components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4);
   if (accessor.type != expected_type) {
     fail(what, std::string(attribute) + " must be " + type_name(expected_type) + ", not " + type_name(accessor.type));
   }
@@ -253,7 +254,7 @@ void decode_vectors(const AccessorLayout& layout, const tinygltf::Accessor& acce
   const size_t size = component_size(type);
   const bool normalized = accessor.normalized;
   for_each_element(layout, [&](size_t i, const unsigned char* p) {
-    float v[3] = {0.f, 0.f, 0.f};
+    float v[4] = {0.f, 0.f, 0.f, 0.f};
     for (int c = 0; c < components; ++c) v[c] = decode_component(p + size_t(c) * size, type, normalized);
     store(i, v);
   });
@@ -316,6 +317,34 @@ std::vector<float> read_texcoords(const tinygltf::Model& model, int accessor_ind
     uvs[2 * i + 1] = v[1];
   });
   return uvs;
+}
+
+std::vector<float> read_colors(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  const int type = accessor.componentType;
+  // glTF 2.0 "Meshes", attribute COLOR_n: VEC3 or VEC4 of FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT.
+  const bool normalized_integer =
+      (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+      accessor.normalized;
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized_integer) {
+    fail(what, std::string("COLOR components must be FLOAT or normalized UNSIGNED_BYTE or UNSIGNED_SHORT, not ") +
+                   (accessor.normalized ? "normalized " : "") + component_type_name(type));
+  }
+  if (accessor.type != TINYGLTF_TYPE_VEC3 && accessor.type != TINYGLTF_TYPE_VEC4) {
+    fail(what, std::string("COLOR must be VEC3 or VEC4, not ") + type_name(accessor.type));
+  }
+  const int components = accessor.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+  const AccessorLayout layout = vector_layout(model, accessor, components, "COLOR", what);
+  std::vector<float> colors(4 * accessor.count, 0.f);
+  // Elements the accessor leaves undefined (no bufferView) are zero, alpha included; VEC3 colours are opaque.
+  if (components == 3) {
+    for (size_t i = 0; i < accessor.count; ++i) colors[4 * i + 3] = 1.f;
+  }
+  decode_vectors(layout, accessor, components, [&](size_t i, const float* v) {
+    for (int c = 0; c < components; ++c) colors[4 * i + size_t(c)] = v[c];
+  });
+  return colors;
 }
 
 std::pair<const unsigned char*, size_t> buffer_view_bytes(const tinygltf::Model& model, int view_index,

@@ -30,6 +30,10 @@ std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index
 /// (KHR_mesh_quantization).
 std::vector<float> read_texcoords(const tinygltf::Model& model, int accessor_index, const std::string& where);
 
+/// Reads accessor `accessor_index` as COLOR_n, four floats per element (r, g, b, a): VEC3 (alpha 1) or VEC4
+/// of FLOAT or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (c / 255, c / 65535).
+std::vector<float> read_colors(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
 /// The bytes of bufferView `view_index` (an embedded image), after checking the view and its buffer range.
 std::pair<const unsigned char*, size_t> buffer_view_bytes(const tinygltf::Model& model, int view_index,
                                                           const std::string& what);

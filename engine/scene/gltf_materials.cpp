@@ -60,7 +60,9 @@ class MaterialReader {
   TextureSlot texture(int index, int tex_coord, const tinygltf::ExtensionMap& extensions, TexelEncoding encoding,
                       const char* property) {
     if (index < 0) return {};
-    return textures_.request(index, tex_coord, extensions.count("KHR_texture_transform") > 0, encoding,
+    static const tinygltf::Value none;
+    const auto transform = extensions.find("KHR_texture_transform");
+    return textures_.request(index, tex_coord, transform == extensions.end() ? none : transform->second, encoding,
                              what_ + " " + property);
   }
 
@@ -74,8 +76,11 @@ class MaterialReader {
       return {};
     }
     const int tex_coord = info.Has("texCoord") && info.Get("texCoord").IsInt() ? info.Get("texCoord").Get<int>() : 0;
+    static const tinygltf::Value none;
     const bool transform = info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform");
-    return textures_.request(info.Get("index").Get<int>(), tex_coord, transform, encoding, what_ + " " + property);
+    return textures_.request(info.Get("index").Get<int>(), tex_coord,
+                             transform ? info.Get("extensions").Get("KHR_texture_transform") : none, encoding,
+                             what_ + " " + property);
   }
 
   const tinygltf::Value& extension(const char* name) const {
@@ -99,6 +104,10 @@ class MaterialReader {
   std::vector<std::string>& warnings_;
   const std::string what_;
 };
+
+bool material_has(const tinygltf::Material& material, const char* extension) {
+  return material.extensions.find(extension) != material.extensions.end();
+}
 
 }  // namespace
 
@@ -151,6 +160,9 @@ Material read_material(const tinygltf::Model& model, size_t index, TextureTable&
                                                "KHR_materials_transmission.transmissionTexture");
   // KHR_materials_ior: an index of refraction >= 1 (1.5 without the extension).
   m.ior = r.extension_factor(r.extension("KHR_materials_ior"), "ior", 1.f, kInfinity, 1.5f, "KHR_materials_ior.ior");
+  // KHR_materials_unlit: "the material should be rendered with its base colour (and vertex colour) only";
+  // the extension object has no properties.
+  m.unlit = material_has(in, "KHR_materials_unlit");
   return m;
 }
 

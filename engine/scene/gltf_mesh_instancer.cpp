@@ -1,5 +1,6 @@
 #include "scene/gltf_mesh_instancer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,6 +11,25 @@
 #include "scene/vertex_normals.h"
 
 namespace dacrt::gltf {
+
+MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes,
+                             MissingNormals missing_normals)
+    : model_(model), source_(source), attributes_(attributes), missing_normals_(missing_normals),
+      cache_(model.meshes.size()) {
+  // Every primitive gets every set the file has (zeros where it lacks one), so that all vertices of the scene
+  // have the same attributes.
+  for (const tinygltf::Mesh& mesh : model.meshes) {
+    for (const tinygltf::Primitive& primitive : mesh.primitives) {
+      for (const auto& [name, accessor] : primitive.attributes) {
+        if (name == "COLOR_0") has_colors_ = true;
+        if (name.rfind("TEXCOORD_", 0) != 0) continue;
+        const std::string digits = name.substr(9);
+        if (digits.empty() || digits.size() > 2 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        uv_sets_ = std::max(uv_sets_, size_t(std::stoi(digits)) + 1);
+      }
+    }
+  }
+}
 
 void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world) {
   const LocalMesh& local = local_mesh(mesh_index);
@@ -79,6 +99,11 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
   }
   shading_.normals.insert(shading_.normals.end(), normals.begin(), normals.end());
   shading_.uvs.insert(shading_.uvs.end(), local.uvs.begin(), local.uvs.end());
+  shading_.extra_uvs.resize(local.extra_uvs.size());
+  for (size_t k = 0; k < local.extra_uvs.size(); ++k) {
+    shading_.extra_uvs[k].insert(shading_.extra_uvs[k].end(), local.extra_uvs[k].begin(), local.extra_uvs[k].end());
+  }
+  shading_.colors.insert(shading_.colors.end(), local.colors.begin(), local.colors.end());
   shading_.triangle_material.insert(shading_.triangle_material.end(), local.triangle_material.begin(),
                                     local.triangle_material.end());
 }
@@ -125,6 +150,8 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
   gather(local.normals, 1);
   gather(local.has_normal, 1);
   gather(local.uvs, 2);
+  for (std::vector<float>& set : local.extra_uvs) gather(set, 2);
+  gather(local.colors, 4);
 }
 
 void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
@@ -148,12 +175,15 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
         << " materials)";
     throw SceneError(msg.str());
   }
-  VertexKey key{position->second, -1, -1, -1};
+  VertexKey key{position->second, -1, -1, -1, {}};
   if (shading) {
-    const auto normal = primitive.attributes.find("NORMAL");
-    const auto texcoord = primitive.attributes.find("TEXCOORD_0");
-    key.normal = normal == primitive.attributes.end() ? -1 : normal->second;
-    key.texcoord = texcoord == primitive.attributes.end() ? -1 : texcoord->second;
+    auto accessor_of = [&](const std::string& name) {
+      const auto found = primitive.attributes.find(name);
+      return found == primitive.attributes.end() ? -1 : found->second;
+    };
+    key.normal = accessor_of("NORMAL");
+    key.color = accessor_of("COLOR_0");
+    for (size_t k = 0; k < uv_sets_; ++k) key.texcoords.push_back(accessor_of("TEXCOORD_" + std::to_string(k)));
     key.material = material;
   }
   auto [range, inserted] = ranges.try_emplace(key, VertexRange{0, 0});
@@ -221,12 +251,12 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
 void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive,
                                             size_t vertex_count, const std::string& what) {
   // Every attribute of a primitive has POSITION's count (glTF 2.0 specification, "Meshes").
-  auto read_attribute = [&](const char* name, auto reader) {
+  auto read_attribute = [&](const char* name, size_t per_element, auto reader) {
     const auto attribute = primitive.attributes.find(name);
     using Values = decltype(reader(0, std::string()));
     if (attribute == primitive.attributes.end()) return std::optional<Values>();
     Values values = reader(attribute->second, what + ", " + name);
-    const size_t count = values.size() / (std::is_same_v<Values, std::vector<float>> ? 2 : 1);
+    const size_t count = values.size() / per_element;
     if (count != vertex_count) {
       std::ostringstream msg;
       msg << what << ": " << name << " accessor " << attribute->second << " has " << count
@@ -237,7 +267,7 @@ void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Pr
   };
 
   const std::optional<std::vector<Vec3f>> normals =
-      read_attribute("NORMAL", [&](int a, const std::string& w) { return read_normals(model_, a, w); });
+      read_attribute("NORMAL", 1, [&](int a, const std::string& w) { return read_normals(model_, a, w); });
   size_t unusable = 0;
   for (size_t v = 0; v < vertex_count; ++v) {
     const Vec3f n = normals ? (*normals)[v] : Vec3f{};
@@ -256,17 +286,38 @@ void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Pr
                                 "replace them");
   }
 
-  const std::optional<std::vector<float>> uvs =
-      read_attribute("TEXCOORD_0", [&](int a, const std::string& w) { return read_texcoords(model_, a, w); });
-  size_t non_finite = 0;
-  for (size_t i = 0; i < 2 * vertex_count; ++i) {
-    const float uv = uvs ? (*uvs)[i] : 0.f;
-    non_finite += !std::isfinite(uv);
-    local.uvs.push_back(std::isfinite(uv) ? uv : 0.f);
+  local.extra_uvs.resize(uv_sets_ - 1);
+  for (size_t k = 0; k < uv_sets_; ++k) {
+    const std::string name = "TEXCOORD_" + std::to_string(k);
+    const std::optional<std::vector<float>> uvs =
+        read_attribute(name.c_str(), 2, [&](int a, const std::string& w) { return read_texcoords(model_, a, w); });
+    std::vector<float>& out = k == 0 ? local.uvs : local.extra_uvs[k - 1];
+    size_t non_finite = 0;
+    for (size_t i = 0; i < 2 * vertex_count; ++i) {
+      const float uv = uvs ? (*uvs)[i] : 0.f;
+      non_finite += !std::isfinite(uv);
+      out.push_back(std::isfinite(uv) ? uv : 0.f);
+    }
+    if (non_finite > 0) {
+      shading_.warnings.push_back(what + ": " + std::to_string(non_finite) + " " + name +
+                                  " values are not finite; 0 replaces them");
+    }
   }
-  if (non_finite > 0) {
-    shading_.warnings.push_back(what + ": " + std::to_string(non_finite) +
-                                " TEXCOORD_0 values are not finite; 0 replaces them");
+
+  if (!has_colors_) return;
+  const std::optional<std::vector<float>> colors =
+      read_attribute("COLOR_0", 4, [&](int a, const std::string& w) { return read_colors(model_, a, w); });
+  size_t repaired = 0;
+  for (size_t i = 0; i < 4 * vertex_count; ++i) {
+    const float c = colors ? (*colors)[i] : 1.f;
+    // Float colours outside [0, 1] would add energy; the glTF schema bounds them to [0, 1] ("Meshes").
+    const float kept = c >= 0.f ? (c <= 1.f ? c : 1.f) : 0.f;
+    repaired += kept != c;
+    local.colors.push_back(kept);
+  }
+  if (repaired > 0) {
+    shading_.warnings.push_back(what + ": " + std::to_string(repaired) +
+                                " COLOR_0 values are outside [0, 1] or not finite; they are clamped");
   }
 }
 

@@ -3,7 +3,8 @@
 // primitives are read once (TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; points and lines skipped), checked
 // (indices in range, used vertices finite), reduced to the vertices they use, then copied out per instance.
 // With Attributes::shading it also carries what the renderer shades with: normals (transformed by the inverse
-// transpose of the node's matrix, or computed in world space), TEXCOORD_0 and each triangle's material.
+// transpose of the node's matrix, or computed in world space), every TEXCOORD_n, COLOR_0 and each triangle's
+// material.
 
 #include <cstdint>
 #include <functional>
@@ -23,13 +24,16 @@ class MeshInstancer {
  public:
   enum class Attributes {
     positions,  ///< only what tracers need
-    shading,    ///< also NORMAL, TEXCOORD_0 and materials (see Shading)
+    shading,    ///< also NORMAL, TEXCOORD_n, COLOR_0 and materials (see Shading)
   };
 
   /// Per vertex of take()'s mesh and per triangle, with Attributes::shading (empty otherwise).
   struct Shading {
     std::vector<Vec3f> normals;          ///< world space, unit length; zero: flat (the primitive has no NORMAL)
     std::vector<float> uvs;              ///< 2 per vertex, 0 where the primitive has no TEXCOORD_0
+    std::vector<std::vector<float>> extra_uvs;  ///< [k]: TEXCOORD_(k+1), 2 per vertex (0 where absent); one
+                                                ///< set per index some primitive of the file has
+    std::vector<float> colors;           ///< COLOR_0, 4 per vertex (1 where absent); empty if no primitive has it
     std::vector<int> triangle_material;  ///< the primitive's material index (checked), -1 for none
     std::vector<std::string> warnings;   ///< data that was replaced (unusable normals, non-finite uvs)
   };
@@ -41,9 +45,7 @@ class MeshInstancer {
 
   /// `source` names the file in error messages; both references must outlive the instancer.
   MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes = Attributes::positions,
-                MissingNormals missing_normals = MissingNormals::flat)
-      : model_(model), source_(source), attributes_(attributes), missing_normals_(missing_normals),
-        cache_(model.meshes.size()) {}
+                MissingNormals missing_normals = MissingNormals::flat);
 
   /// Appends mesh `mesh_index` (in range) transformed by `world`. Throws SceneError for bad primitive data or
   /// when the total would pass kMaxTriangles.
@@ -70,18 +72,22 @@ class MeshInstancer {
     std::vector<Vec3f> normals;      ///< as the file stores them
     std::vector<char> has_normal;    ///< a NormalSource per vertex
     std::vector<float> uvs;          ///< 2 per vertex
+    std::vector<std::vector<float>> extra_uvs;  ///< TEXCOORD_1.., 2 per vertex each
+    std::vector<float> colors;       ///< COLOR_0, 4 per vertex (when the file has any)
     std::vector<int> triangle_material;
   };
   /// Primitives share vertices only when they read the same accessors and use the same material (positions
   /// only: the same POSITION accessor), so a vertex never mixes attributes of two materials.
   struct VertexKey {
-    int position, normal, texcoord, material;
+    int position, normal, color, material;
+    std::vector<int> texcoords;  ///< TEXCOORD_0.. accessors (-1: absent)
     bool operator==(const VertexKey&) const = default;
   };
   struct VertexKeyHash {
     size_t operator()(const VertexKey& k) const {
       size_t h = std::hash<int>()(k.position);
-      for (int v : {k.normal, k.texcoord, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
+      for (int v : {k.normal, k.color, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
+      for (int v : k.texcoords) h = h * 1000003u ^ std::hash<int>()(v);
       return h;
     }
   };
@@ -105,6 +111,8 @@ class MeshInstancer {
   const std::string& source_;
   Attributes attributes_;
   MissingNormals missing_normals_;
+  size_t uv_sets_ = 1;       ///< TEXCOORD_0 .. TEXCOORD_(uv_sets_ - 1): the highest index any primitive has
+  bool has_colors_ = false;  ///< some primitive has COLOR_0
   std::vector<std::optional<LocalMesh>> cache_;
   TriangleMesh mesh_;
   Shading shading_;

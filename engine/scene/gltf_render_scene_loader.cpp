@@ -16,11 +16,13 @@
 namespace dacrt {
 namespace {
 
-/// Extensions whose data this loader reads (KHR_texture_transform is only detected, to warn where it is used).
+/// Extensions whose data this loader reads (the README's table of glTF features lists them, and what happens
+/// to the others).
 const std::set<std::string>& supported_extensions() {
   static const std::set<std::string> names = {
       "KHR_materials_emissive_strength", "KHR_materials_transmission", "KHR_materials_ior",
-      "KHR_lights_punctual",             "KHR_mesh_quantization",      "EXT_texture_webp"};
+      "KHR_lights_punctual",             "KHR_mesh_quantization",      "EXT_texture_webp",
+      "KHR_texture_transform",           "KHR_materials_unlit"};
   return names;
 }
 
@@ -34,6 +36,24 @@ void warn_about_extensions(const tinygltf::Model& model, const std::string& path
                           model.extensionsRequired.end();
     warnings.push_back(path + ": " + (required ? "requires" : "uses") + " the extension " + name +
                        ", which is not supported; the scene is rendered without it");
+  }
+}
+
+/// A texture that reads a TEXCOORD_n no primitive has reads UV (0, 0) everywhere (as a primitive without the
+/// attribute does); say so once per slot.
+void warn_about_missing_uv_sets(RenderScene& scene, const std::string& path) {
+  for (const Material& m : scene.materials) {
+    const std::pair<const TextureSlot*, const char*> slots[] = {
+        {&m.base_color_texture, "baseColorTexture"}, {&m.metallic_roughness_texture, "metallicRoughnessTexture"},
+        {&m.normal_texture, "normalTexture"},        {&m.emissive_texture, "emissiveTexture"},
+        {&m.transmission_texture, "KHR_materials_transmission.transmissionTexture"}};
+    for (const auto& [slot, name] : slots) {
+      if (slot->present() && scene.uv_set(slot->tex_coord) == nullptr) {
+        scene.warnings.push_back(path + ": material '" + m.name + "' " + name + " uses TEXCOORD_" +
+                                 std::to_string(slot->tex_coord) +
+                                 ", which no primitive has; the texture is read at UV (0, 0)");
+      }
+    }
   }
 }
 
@@ -57,6 +77,9 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   gltf::MeshInstancer::Shading shading = instancer.take_shading();
   scene.normals = std::move(shading.normals);
   scene.uvs = std::move(shading.uvs);
+  scene.extra_uvs = std::move(shading.extra_uvs);
+  scene.colors = std::move(shading.colors);
+  scene.cull_back_faces = true;  // glTF 2.0 "Double Sided": counter-clockwise winding is the front
   scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
 
   gltf::TextureTable textures(model, path, scene.warnings, options.textures);
@@ -64,6 +87,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
     scene.materials.push_back(gltf::read_material(model, m, textures, path, scene.warnings));
   }
   scene.textures = textures.decode(scene.materials);
+  warn_about_missing_uv_sets(scene, path);
 
   // Primitives without a material share one default, appended after the file's so that indices match the file.
   const auto default_index = static_cast<uint32_t>(scene.materials.size());

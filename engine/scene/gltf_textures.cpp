@@ -75,19 +75,109 @@ void TextureTable::warn(const std::string& what, const std::string& problem) con
   warnings_.push_back(source_ + ": " + what + ": " + problem);
 }
 
-TextureSlot TextureTable::request(int texture_index, int tex_coord, bool has_texture_transform, TexelEncoding encoding,
-                                  const std::string& what) {
+TextureSampling TextureTable::sampling(int index, const std::string& what) const {
+  TextureSampling s;
+  if (index < 0) return s;  // glTF: "When undefined, a sampler with repeat wrapping and auto filtering"
+  if (size_t(index) >= model_.samplers.size()) {
+    warn(what, "sampler " + std::to_string(index) + " is out of range (the file has " +
+                   std::to_string(model_.samplers.size()) + " samplers); the default sampler is used");
+    return s;
+  }
+  const tinygltf::Sampler& in = model_.samplers[size_t(index)];
+  auto wrap = [&](int mode, const char* property) {
+    switch (mode) {
+      case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureWrap::repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::clamp_to_edge;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureWrap::mirrored_repeat;
+      default:
+        warn(what, describe("sampler", size_t(index), in.name) + " " + property + " " + std::to_string(mode) +
+                       " is not REPEAT, CLAMP_TO_EDGE or MIRRORED_REPEAT; REPEAT is used");
+        return TextureWrap::repeat;
+    }
+  };
+  s.wrap_s = wrap(in.wrapS, "wrapS");
+  s.wrap_t = wrap(in.wrapT, "wrapT");
+  switch (in.magFilter) {
+    case -1: break;  // undefined: LINEAR, as the Khronos sample viewer does
+    case TINYGLTF_TEXTURE_FILTER_NEAREST: s.mag = TextureFilter::nearest; break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: s.mag = TextureFilter::linear; break;
+    default:
+      warn(what, describe("sampler", size_t(index), in.name) + " magFilter " + std::to_string(in.magFilter) +
+                     " is not NEAREST or LINEAR; LINEAR is used");
+  }
+  switch (in.minFilter) {
+    case -1: break;  // undefined: LINEAR_MIPMAP_LINEAR (trilinear)
+    case TINYGLTF_TEXTURE_FILTER_NEAREST: s.min = TextureFilter::nearest, s.mipmaps = false; break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: s.min = TextureFilter::linear, s.mipmaps = false; break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+      s.min = TextureFilter::nearest, s.between_levels = TextureFilter::nearest;
+      break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+      s.min = TextureFilter::linear, s.between_levels = TextureFilter::nearest;
+      break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+      s.min = TextureFilter::nearest, s.between_levels = TextureFilter::linear;
+      break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: break;
+    default:
+      warn(what, describe("sampler", size_t(index), in.name) + " minFilter " + std::to_string(in.minFilter) +
+                     " is not a glTF filter; LINEAR_MIPMAP_LINEAR is used");
+  }
+  return s;
+}
+
+void TextureTable::read_texture_transform(const tinygltf::Value& extension, TextureSlot& slot,
+                                          const std::string& what) const {
+  if (!extension.IsObject()) {
+    warn(what, "KHR_texture_transform is not an object; the texture is applied untransformed");
+    return;
+  }
+  auto number = [&](const tinygltf::Value& v, double fallback, const char* property) {
+    if (v.IsNumber() && std::isfinite(v.GetNumberAsDouble())) return float(v.GetNumberAsDouble());
+    warn(what, std::string("KHR_texture_transform.") + property + " is not a finite number; " +
+                   std::to_string(fallback) + " is used");
+    return float(fallback);
+  };
+  auto pair = [&](const char* key, float fallback, float out[2]) {
+    out[0] = out[1] = fallback;
+    if (!extension.Has(key)) return;
+    const tinygltf::Value& v = extension.Get(key);
+    if (!v.IsArray() || v.ArrayLen() != 2) {
+      warn(what, std::string("KHR_texture_transform.") + key + " is not an array of 2 numbers; the default is used");
+      return;
+    }
+    for (int k = 0; k < 2; ++k) out[k] = number(v.Get(k), fallback, key);
+  };
+  float offset[2], scale[2];
+  pair("offset", 0.f, offset);
+  pair("scale", 1.f, scale);
+  const float rotation = extension.Has("rotation") ? number(extension.Get("rotation"), 0.0, "rotation") : 0.f;
+  slot.transform = make_uv_transform(offset[0], offset[1], rotation, scale[0], scale[1]);
+  // "texCoord: Overrides the textureInfo texCoord value if supplied."
+  if (extension.Has("texCoord")) {
+    const tinygltf::Value& t = extension.Get("texCoord");
+    if (t.IsInt() && t.Get<int>() >= 0) {
+      slot.tex_coord = t.Get<int>();
+    } else {
+      warn(what, "KHR_texture_transform.texCoord is not a non-negative integer; texCoord " +
+                     std::to_string(slot.tex_coord) + " is used");
+    }
+  }
+}
+
+TextureSlot TextureTable::request(int texture_index, int tex_coord, const tinygltf::Value& texture_transform,
+                                  TexelEncoding encoding, const std::string& what) {
   TextureSlot slot;
   if (texture_index < 0 || static_cast<size_t>(texture_index) >= model_.textures.size()) {
     warn(what, "texture " + std::to_string(texture_index) + " is out of range (the file has " +
                    std::to_string(model_.textures.size()) + " textures); the factor is used instead");
     return slot;
   }
-  if (tex_coord != 0) {
-    warn(what, "uses TEXCOORD_" + std::to_string(tex_coord) + ", but only TEXCOORD_0 is loaded; the factor is "
-                                                               "used instead");
-    return slot;
+  if (tex_coord < 0) {
+    warn(what, "texCoord " + std::to_string(tex_coord) + " is negative; TEXCOORD_0 is used");
+    tex_coord = 0;
   }
+  slot.tex_coord = tex_coord;
   const tinygltf::Texture& texture = model_.textures[size_t(texture_index)];
   const int image = texture_source(texture);
   if (image < 0 || static_cast<size_t>(image) >= model_.images.size()) {
@@ -98,9 +188,8 @@ TextureSlot TextureTable::request(int texture_index, int tex_coord, bool has_tex
                    "; the factor is used instead");
     return slot;
   }
-  if (has_texture_transform) {
-    warn(what, "KHR_texture_transform is not supported; the texture is applied untransformed");
-  }
+  slot.sampling = sampling(texture.sampler, what);
+  if (!(texture_transform.Type() == tinygltf::NULL_TYPE)) read_texture_transform(texture_transform, slot, what);
   const auto key = std::make_pair(size_t(image), encoding);
   auto [found, inserted] = by_image_.try_emplace(key, int(requests_.size()));
   if (inserted) requests_.push_back({size_t(image), encoding, {}});

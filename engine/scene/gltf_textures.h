@@ -31,11 +31,11 @@ class TextureTable {
                TextureLimits limits = {})
       : model_(model), source_(source), warnings_(warnings), limits_(limits) {}
 
-  /// The slot for a material's texture reference (a glTF textureInfo: texture index, texCoord set, and
-  /// whether it carries KHR_texture_transform, which is ignored with a warning). `what` names the user in
-  /// warnings ("material 2 ('floor') baseColorTexture"). The index is provisional until decode().
-  TextureSlot request(int texture_index, int tex_coord, bool has_texture_transform, TexelEncoding encoding,
-                      const std::string& what);
+  /// The slot for a material's texture reference (a glTF textureInfo: texture index, texCoord set, and its
+  /// KHR_texture_transform object, a null Value when it has none), with the texture's sampler. `what` names
+  /// the user in warnings ("material 2 ('floor') baseColorTexture"). The index is provisional until decode().
+  TextureSlot request(int texture_index, int tex_coord, const tinygltf::Value& texture_transform,
+                      TexelEncoding encoding, const std::string& what);
 
   /// Decodes each requested image once and returns one texture per (image, encoding) pair: colour textures
   /// converted from sRGB to linear in RGB (alpha is linear already), data textures as stored. Images that
@@ -54,6 +54,10 @@ class TextureTable {
   /// are none.
   bool image_bytes(size_t image, const unsigned char*& data, size_t& size, std::string& name, std::string& problem);
   void warn(const std::string& what, const std::string& problem) const;
+  /// The glTF sampler `index` (-1: the default sampler), unknown enum values replaced with a warning.
+  TextureSampling sampling(int index, const std::string& what) const;
+  /// KHR_texture_transform's offset, rotation and scale as a matrix, and its texCoord override.
+  void read_texture_transform(const tinygltf::Value& extension, TextureSlot& slot, const std::string& what) const;
   /// Why an image of this header, decoded into `copies` textures, does not fit the limits; empty when it does.
   std::string over_limits(const ImageHeader& header, size_t copies) const;
 
