@@ -24,6 +24,7 @@ target_sources(dacrt_scene PRIVATE
   gltf_materials.cpp
   gltf_lights.cpp
   gltf_render_scene_loader.cpp
+  gltf_ignored_features.cpp
   builtin_scenes.cpp
 )
 target_link_libraries(dacrt_scene PUBLIC dacrt::image)

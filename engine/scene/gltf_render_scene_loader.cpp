@@ -6,6 +6,7 @@
 
 #include "scene/default_material.h"
 #include "scene/gltf_camera_pose.h"
+#include "scene/gltf_ignored_features.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_mesh_instancer.h"
@@ -67,6 +68,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   scene.name = std::filesystem::path(path).stem().string();
   scene.source = path;
   warn_about_extensions(model, path, scene.warnings);
+  gltf::warn_about_ignored_core_features(model, path, scene.warnings);
 
   gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
                                 options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
