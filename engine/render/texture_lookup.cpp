@@ -51,8 +51,9 @@ int texel_floor(float c, int n, float& fraction) {
 
 Rgba sample_level(const ImageRGBA& image, float u, float v, TextureWrap wrap_s, TextureWrap wrap_t,
                   TextureFilter filter) {
-  if (!std::isfinite(u) || !std::isfinite(v)) u = v = 0.f;
   const int w = image.width, h = image.height;
+  // Coordinates whose texel position overflows (|u| near FLT_MAX) are as unusable as NaN: texel (0, 0).
+  if (!std::isfinite(u * float(w)) || !std::isfinite(v * float(h))) u = v = 0.f;
   Rgba out;
   float fx, fy;
   if (filter == TextureFilter::nearest) {

@@ -27,16 +27,17 @@ struct UvTransform {
   }
 };
 
-/// The extension's matrix, translation(offset) * rotation(rotation) * scale(scale). Its GLSL writes the
-/// rotation as mat3(cos r, sin r, 0, -sin r, cos r, 0, 0, 0, 1), column-major, so R = [cos r, -sin r; sin r,
-/// cos r] acts on (u, v) (KHR_texture_transform README, "Overview").
+/// The extension's matrix, translation(offset) * rotation(rotation) * scale(scale), with the rotation as glTF
+/// viewers apply it, the GLSL mat3(cos r, -sin r, 0, sin r, cos r, 0, 0, 0, 1) (column-major), so
+/// R = [cos r, sin r; -sin r, cos r] acting on (u, v): TextureTransformTest's arrow then points at its green
+/// "correct" marker, the opposite sign at the red "rotated the wrong way" one.
 inline UvTransform make_uv_transform(float offset_u, float offset_v, float rotation, float scale_u, float scale_v) {
   const float c = std::cos(rotation), s = std::sin(rotation);
   UvTransform t;
   t.m[0] = c * scale_u;
-  t.m[1] = -s * scale_v;
+  t.m[1] = s * scale_v;
   t.m[2] = offset_u;
-  t.m[3] = s * scale_u;
+  t.m[3] = -s * scale_u;
   t.m[4] = c * scale_v;
   t.m[5] = offset_v;
   return t;

@@ -166,21 +166,21 @@ TEST(UvTransformMatrix, OffsetRotationAndScaleAsTheExtensionDefinesThem) {
   make_uv_transform(0.f, 0.f, 0.f, 2.f, 3.f).apply(u, v);
   EXPECT_FLOAT_EQ(u, 2.f);
   EXPECT_FLOAT_EQ(v, 3.f);
-  // Rotation by r: (1, 0) -> (cos r, sin r) and (0, 1) -> (-sin r, cos r) (the GLSL's column-major mat3).
+  // Rotation by r: (1, 0) -> (cos r, -sin r) and (0, 1) -> (sin r, cos r).
   const float r = 0.3926991f;  // 22.5 degrees, TextureTransformTest's rotation
   u = 1.f, v = 0.f;
   make_uv_transform(0.f, 0.f, r, 1.f, 1.f).apply(u, v);
   EXPECT_NEAR(u, std::cos(r), 1e-6f);
-  EXPECT_NEAR(v, std::sin(r), 1e-6f);
+  EXPECT_NEAR(v, -std::sin(r), 1e-6f);
   u = 0.f, v = 1.f;
   make_uv_transform(0.f, 0.f, r, 1.f, 1.f).apply(u, v);
-  EXPECT_NEAR(u, -std::sin(r), 1e-6f);
+  EXPECT_NEAR(u, std::sin(r), 1e-6f);
   EXPECT_NEAR(v, std::cos(r), 1e-6f);
-  // All three: scale first, then rotate, then offset: (1, 0) -> offset + 1.5 (cos, sin).
+  // All three: scale first, then rotate, then offset: (1, 0) -> offset + 1.5 (cos, -sin).
   u = 1.f, v = 0.f;
   make_uv_transform(-0.2f, -0.1f, 0.3f, 1.5f, 1.5f).apply(u, v);
   EXPECT_NEAR(u, -0.2f + 1.5f * std::cos(0.3f), 1e-6f);
-  EXPECT_NEAR(v, -0.1f + 1.5f * std::sin(0.3f), 1e-6f);
+  EXPECT_NEAR(v, -0.1f - 1.5f * std::sin(0.3f), 1e-6f);
   // Differences take the linear part only.
   float du = 1.f, dv = 0.f;
   make_uv_transform(0.7f, 0.7f, 0.f, 2.f, 1.f).apply_to_difference(du, dv);

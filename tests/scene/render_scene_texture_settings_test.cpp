@@ -82,7 +82,7 @@ TEST(RenderSceneTextureSettings, ReadsKhrTextureTransformAsAMatrix) {
       nullptr, {{"KHR_texture_transform", {{"offset", {0.5, -0.25}}, {"rotation", 0.5}, {"scale", {2.0, 3.0}}}}});
   const UvTransform& t = s.materials[0].base_color_texture.transform;
   const float c = std::cos(0.5f), sn = std::sin(0.5f);
-  const float expected[6] = {2.f * c, -3.f * sn, 0.5f, 2.f * sn, 3.f * c, -0.25f};
+  const float expected[6] = {2.f * c, 3.f * sn, 0.5f, -2.f * sn, 3.f * c, -0.25f};
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(t.m[k], expected[k], 1e-6f) << k;
   EXPECT_FALSE(any_warning_contains(s, "KHR_texture_transform")) << all_warnings(s);
   EXPECT_TRUE(load_textured(nullptr).materials[0].base_color_texture.transform.is_identity());

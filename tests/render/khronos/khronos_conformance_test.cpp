@@ -28,8 +28,9 @@ BBox3f union_of(const std::vector<BBox3f>& boxes) {
   return out;
 }
 
-// TextureSettingsTest: each row's mesh holds its "Sample pass" patch on the left and its "Test" patch (for the
-// single/double-sided rows, a wrong-way face in front of a second patch) on the right.
+// TextureSettingsTest: each row's mesh holds its "Test" patch (for the single/double-sided rows, a wrong-way
+// face in front of a second patch) at x in [0, 0.9] and its "Sample pass" patch, whose UVs stay inside
+// [0, 1] so that no sampler setting matters, at x in [2.15, 3.05].
 TEST(KhronosConformance, TextureSettingsTestCellsMatchTheirSamplePass) {
   DACRT_LOAD_KHRONOS_MODEL_OR_SKIP("TextureSettingsTest", scene);
   constexpr int kSize = 160;
@@ -42,8 +43,8 @@ TEST(KhronosConformance, TextureSettingsTestCellsMatchTheirSamplePass) {
     ASSERT_GE(parts.size(), 2u) << material;
     std::sort(parts.begin(), parts.end(),
               [](const BBox3f& a, const BBox3f& b) { return centre_of(a).x < centre_of(b).x; });
-    const BBox3f pass = parts.front();
-    const BBox3f test = union_of({parts.begin() + 1, parts.end()});
+    const BBox3f pass = parts.back();
+    const BBox3f test = union_of({parts.begin(), parts.end() - 1});
     expect_cell_like(image, cell_pixels(pose, kSize, kSize, test), cell_pixels(pose, kSize, kSize, pass), material);
   }
 }
