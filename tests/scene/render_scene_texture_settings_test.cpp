@@ -25,7 +25,7 @@ using namespace render_scene_testing;
 /// (omitted when null) and the textureInfo's extensions to `info_extensions` (omitted when null).
 RenderScene load_textured(const json& sampler, const json& info_extensions = nullptr, int tex_coord = -1) {
   TempDir dir;
-  GltfWriter w = triangle_with_material({});
+  GltfWriter w = triangle_with_material(json::object());
   const int texture = add_embedded_png(w, make_png(2, 1, kTexels));
   json info = {{"index", texture}};
   if (!info_extensions.is_null()) info["extensions"] = info_extensions;
@@ -105,7 +105,7 @@ TEST(RenderSceneTextureSettings, ABadTextureTransformIsAWarningAndTheDefaultIsUs
 
 TEST(RenderSceneTextureSettings, LoadsEveryTexCoordSetAPrimitiveHas) {
   TempDir dir;
-  GltfWriter w = triangle_with_material({});
+  GltfWriter w = triangle_with_material(json::object());
   const std::vector<float> uv1 = {0.f, 0.f, 1.f, 0.f, 0.f, 1.f};
   const std::vector<float> uv2 = {0.5f, 0.5f, 0.25f, 0.75f, 0.125f, 1.f};
   w.doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] =
@@ -129,7 +129,7 @@ TEST(RenderSceneTextureSettings, LoadsEveryTexCoordSetAPrimitiveHas) {
 RenderScene load_colored(const std::string& type, int component_type, const void* bytes, size_t size,
                          bool normalized) {
   TempDir dir;
-  GltfWriter w = triangle_with_material({});
+  GltfWriter w = triangle_with_material(json::object());
   const int accessor = w.add_accessor(w.add_view(bytes, size), component_type, 3, type);
   if (normalized) w.doc["accessors"][size_t(accessor)]["normalized"] = true;
   w.doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = accessor;
@@ -167,9 +167,9 @@ TEST(RenderSceneVertexColors, RefusesIntegersThatAreNotNormalized) {
 
 TEST(RenderSceneVertexColors, PrimitivesWithoutColor0AreWhiteAndFilesWithoutAnyHaveNone) {
   TempDir dir;
-  EXPECT_TRUE(load_render_scene(triangle_with_material({}).write_embedded(dir, "plain.gltf")).colors.empty());
+  EXPECT_TRUE(load_render_scene(triangle_with_material(json::object()).write_embedded(dir, "plain.gltf")).colors.empty());
   // Two primitives, one coloured: the other's vertices read (1, 1, 1, 1).
-  GltfWriter w = triangle_with_material({});
+  GltfWriter w = triangle_with_material(json::object());
   json plain = w.doc["meshes"][0]["primitives"][0];
   const std::vector<float> c(9, 0.5f);
   w.doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] =

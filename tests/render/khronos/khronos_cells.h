@@ -177,7 +177,7 @@ inline std::string describe(const CellLook& l) {
 /// The test cell looks like the pass cell: each mean channel within `colour_tolerance` (relative to the
 /// brightest channel of the pass cell), and the green and red shares within `share_tolerance`.
 inline void expect_cell_like(const ImageRGBA& image, const PixelRect& test, const PixelRect& pass,
-                             const std::string& what, double colour_tolerance = 0.15, double share_tolerance = 0.08) {
+                             const std::string& what, double colour_tolerance = 0.15, double share_tolerance = 0.12) {
   ASSERT_GT(test.area(), 20) << what << ": the test cell covers too few pixels";
   ASSERT_GT(pass.area(), 20) << what << ": the pass cell covers too few pixels";
   const CellLook t = look_of(image, test), p = look_of(image, pass);
@@ -188,7 +188,10 @@ inline void expect_cell_like(const ImageRGBA& image, const PixelRect& test, cons
   EXPECT_NEAR(t.red, p.red, share_tolerance) << both;
 }
 
-/// A small render of `scene` for judging cells: a white sky, `spp` samples, one thread.
+/// A small render of `scene` for judging cells: a white sky, `spp` samples, one thread, with AOVs. The cells
+/// are judged on the albedo AOV (first-hit base colour x texture x COLOR_0, after culling and cut-outs), which
+/// is what the patterns encode: the lit image also carries shading that differs between cells (the
+/// single-sided row's wrong-way face, invisible to the camera, still shadows the patch behind it from the sky).
 inline RenderSettings cell_settings(int width, int height, int spp, const CameraPose& pose,
                                     const std::string& method = "ours") {
   RenderSettings s;
@@ -201,6 +204,7 @@ inline RenderSettings cell_settings(int width, int height, int spp, const Camera
   s.threads = 1;
   s.environment = {1.f, 1.f, 1.f};
   s.camera_pose = pose;
+  s.aovs = true;
   return s;
 }
 

@@ -35,7 +35,7 @@ TEST(KhronosConformance, TextureSettingsTestCellsMatchTheirSamplePass) {
   DACRT_LOAD_KHRONOS_MODEL_OR_SKIP("TextureSettingsTest", scene);
   constexpr int kSize = 160;
   const CameraPose pose = front_camera(scene.mesh.bounds(), kSize, kSize);
-  const ImageRGBA image = render(scene, cell_settings(kSize, kSize, 4, pose)).color;
+  const ImageRGBA image = render(scene, cell_settings(kSize, kSize, 4, pose)).albedo;
   for (const char* material : {"SingleSidedMaterial", "DoubleSidedMaterial", "TextureClampMaterialS",
                                "TextureClampMaterialT", "TextureRepeatMaterialS", "TextureRepeatMaterialT",
                                "TextureMirrorMaterialS", "TextureMirrorMaterialT"}) {
@@ -64,7 +64,7 @@ TEST(KhronosConformance, VertexColorTestChecksMatchTheirSamplePass) {
     return (ca.y > 0.f) != (cb.y > 0.f) ? ca.y > cb.y : ca.x < cb.x;  // upper row first, left to right
   });
   const CameraPose pose = front_camera(union_of(checks), kSize, kSize, 30.f, 1.2f);
-  const ImageRGBA image = render(scene, cell_settings(kSize, kSize, 4, pose)).color;
+  const ImageRGBA image = render(scene, cell_settings(kSize, kSize, 4, pose)).albedo;
   const char* names[] = {"red", "green", "blue"};
   for (size_t k = 0; k < 3; ++k) {
     expect_cell_like(image, cell_pixels(pose, kSize, kSize, checks[k]), cell_pixels(pose, kSize, kSize, checks[k + 3]),
@@ -183,7 +183,7 @@ TEST(KhronosConformance, TextureTransformTestOffsetsRotationAndScale) {
   DACRT_LOAD_KHRONOS_MODEL_OR_SKIP("TextureTransformTest", scene);
   constexpr int kWidth = 192, kHeight = 128;
   const CameraPose pose = front_camera(scene.mesh.bounds(), kWidth, kHeight);
-  const ImageRGBA image = render(scene, cell_settings(kWidth, kHeight, 4, pose)).color;
+  const ImageRGBA image = render(scene, cell_settings(kWidth, kHeight, 4, pose)).albedo;
   struct Expected {
     const char* material;
     int dominant[2];  ///< channels that must each exceed twice the remaining one
