@@ -1,6 +1,6 @@
 #pragma once
 // A glTF 2.0 file as everything the renderer needs (render_scene.h): the same world-space triangles as
-// load_gltf_geometry, plus shading normals, TEXCOORD_0, materials with their decoded textures, punctual lights
+// load_gltf_geometry, plus shading normals, TEXCOORD_n, COLOR_0, materials with their decoded textures, punctual lights
 // and perspective cameras.
 
 #include <cstdint>
@@ -28,7 +28,10 @@ struct TextureLimits {
 ///   without NORMAL is flat-shaded, as glTF 2.0 §3.7.2.1 requires: its vertices' normals are zero, which
 ///   the renderer reads as "use the face normal" (options.smooth_missing_normals: area-weighted instead).
 ///   Primitives with different materials or attributes never share vertices.
-/// - uvs: TEXCOORD_0 (float or normalized 8/16-bit), 0 where absent.
+/// - uvs: TEXCOORD_0 (float or normalized 8/16-bit), 0 where absent; extra_uvs: TEXCOORD_1.. up to the highest
+///   set any primitive has. colors: COLOR_0 as RGBA (1 where a primitive lacks it), empty when none has it.
+/// - texture slots carry their texCoord set, their glTF sampler (wrap modes, filters) and KHR_texture_transform;
+///   KHR_materials_unlit sets Material::unlit; cull_back_faces is set (glTF's winding is a contract).
 /// - materials: the file's, in file order, then a default grey one (default_material.h) when some primitive
 ///   has no material; triangle_material per triangle.
 /// - textures: decoded by OpenImageIO from bufferViews, data URIs or files beside the glTF; base colour and
