@@ -314,7 +314,8 @@ class Client(_Base):
         return Job.model_validate_json(self._request("POST", f"/v1/jobs/{_check_job_id(job_id)}:requeue").content)
 
     def delete_job(self, job_id: str) -> None:
-        """Removes a finished job with its files. One that is not finished raises FailedPreconditionError (cancel it first)."""
+        """Removes a finished job with its files. One that is not finished raises FailedPreconditionError
+        (cancel it first)."""
         self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
 
     def watch(self, job_id: str, *, reconnect_for: float = WATCH_RECONNECT_FOR) -> Iterator[Job]:
