@@ -1,5 +1,6 @@
 #include "server/http/proto_json.h"
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
@@ -90,6 +91,12 @@ void check_value(const Json& value, const FieldDescriptor* field, const std::str
           refuse(path, "expected a decimal number without sign or leading zeros");
         }
         return;
+      }
+      // A JSON number with an integral value is a whole number whatever its spelling (29.0, 2.9e1), as JSON
+      // Schema counts it, and as protobuf's parser reads it.
+      if (value.is_number_float()) {
+        const double number = value.get<double>();
+        if (std::isfinite(number) && number == std::floor(number)) return;
       }
       if (!value.is_number_unsigned() && !value.is_number_integer()) {
         refuse(path, "expected a whole number, got " + std::string(value.type_name()));

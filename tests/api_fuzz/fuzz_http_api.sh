@@ -9,7 +9,7 @@
 # tests/api_fuzz/deliberate_refusals.py.
 #   bash tests/api_fuzz/fuzz_http_api.sh [BUILD_DIR]      (default build/; run by scripts/run_tests.sh)
 # DACRT_FUZZ_MAX_EXAMPLES (default 25) sets the test cases per operation and phase: 25 is ~2,400 requests in
-# ~40 s here; 500 is a long run (before a release).
+# ~40 s here; 500 is a long run (before a release). DACRT_FUZZ_SEED (default 20261218) picks other requests.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -58,7 +58,7 @@ fuzz() {
   echo "== schemathesis: $name =="
   local status=0
   SCHEMATHESIS_HOOKS=deliberate_refusals PYTHONPATH=tests/api_fuzz \
-    "$schemathesis" run "$document" --url "$url" --checks all --max-examples "${DACRT_FUZZ_MAX_EXAMPLES:-25}" --seed 20261218 \
+    "$schemathesis" run "$document" --url "$url" --checks all --max-examples "${DACRT_FUZZ_MAX_EXAMPLES:-25}" --seed "${DACRT_FUZZ_SEED:-20261218}" --workers 1 \
     --generation-database none --request-timeout 30 --no-color --warnings off \
     --report junit --report-junit-path "$reports/$name.xml" "$@" > "$work/$name.out" 2>&1 || status=$?
   tail -n 25 "$work/$name.out"

@@ -33,6 +33,12 @@ TEST(ProtoJson, ParsesTheMappingWithBothNameSpellings) {
   EXPECT_TRUE(job.aovs());
   EXPECT_EQ(job.camera().pose().fov_y_degrees(), 30);
   EXPECT_TRUE(std::isnan(job.environment().radiance().x()));  // the core refuses it, with the field
+  // A whole number spelled with a fraction or an exponent is a whole number (JSON Schema counts it as an
+  // integer; schemathesis sends them), for 64-bit fields as for 32-bit ones.
+  v1::RenderJob spelled;
+  parse_json_message(R"({"seed":29.0,"width":2.4e1})", &spelled);
+  EXPECT_EQ(spelled.seed(), 29u);
+  EXPECT_EQ(spelled.width(), 24);
   v1::RenderJob snake;
   parse_json_message(R"({"scene_id":"x","client_token":"t"})", &snake);
   EXPECT_EQ(snake.scene_id(), "x");
@@ -44,6 +50,8 @@ TEST(ProtoJson, RefusalsNameTheFieldByItsJsonPath) {
   EXPECT_EQ(refused_field(R"({"width":1e20})"), "width");
   EXPECT_EQ(refused_field(R"({"scene_id":5})"), "sceneId");
   EXPECT_EQ(refused_field(R"({"seed":-1})"), "seed");
+  EXPECT_EQ(refused_field(R"({"seed":29.5})"), "seed");
+  EXPECT_EQ(refused_field(R"({"seed":1e30})"), "seed");
   EXPECT_EQ(refused_field(R"({"aovs":"yes"})"), "aovs");  // protobuf alone would take it as true
   EXPECT_EQ(refused_field(R"({"camera":{"pose":{"eye":{"w":1}}}})"), "camera.pose.eye.w");
   EXPECT_EQ(refused_field(R"({"camera":{"pose":{"eye":{"x":"q"}}}})"), "camera.pose.eye.x");
