@@ -7,7 +7,7 @@ import os
 import time
 from collections.abc import AsyncIterator, Iterator, Mapping
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, NoReturn, TypeVar
 
 import httpx
 from httpx_sse import ServerSentEvent, aconnect_sse, connect_sse
@@ -115,6 +115,55 @@ def _update_bar(bar: Any, job: Job) -> None:
     eta = f", eta {progress.eta_seconds:.1f}s" if progress.eta_seconds is not None else ""
     bar.set_postfix_str(f"{job.state.short}: {phase}{eta}", refresh=False)
     bar.refresh()
+
+
+class _WatchedStream:
+    """What watch() keeps between reconnections of one job's event stream, for Client and AsyncClient alike:
+    the last event id (sent as Last-Event-ID) and since when the stream has been down."""
+
+    def __init__(self, job_id: str, base_url: str, reconnect_for: float) -> None:
+        self.job_id = job_id
+        self.path = f"/v1/jobs/{_check_job_id(job_id)}/events"
+        self.url = base_url + self.path
+        self.reconnect_for = reconnect_for
+        self.last_event_id: str | None = None
+        self.dropped_at: float | None = None
+        self.retries = 0
+        self.policy = RetryPolicy(max_retries=1_000_000, initial=0.25, maximum=4.0)
+
+    def headers(self, base: dict[str, str]) -> dict[str, str]:
+        headers = {**base, "Accept": "text/event-stream"}
+        if self.last_event_id:
+            headers["Last-Event-ID"] = self.last_event_id
+        return headers
+
+    def refuse(self, response: httpx.Response) -> NoReturn:
+        """A stream answered with an error (its body read): raised as it is, or as a drop when worth retrying."""
+        failure = errors.error_from_response(response)
+        if not should_retry_status(response.status_code):
+            raise failure
+        raise httpx.RemoteProtocolError(str(failure))
+
+    def job_of(self, event: ServerSentEvent) -> Job | None:
+        """The Job an event carries (None for other events); a job event means the stream is up."""
+        job = Client._event_job(event)
+        if job is not None:
+            self.last_event_id = event.id or self.last_event_id
+            self.dropped_at, self.retries = None, 0
+        return job
+
+    def delay_after_drop(self, reason: Exception) -> float:
+        """Seconds to wait before reconnecting; APIConnectionError once the stream has been down too long."""
+        now = time.monotonic()
+        self.dropped_at = self.dropped_at or now
+        if now - self.dropped_at > self.reconnect_for:
+            raise errors.APIConnectionError(
+                f"lost the event stream of job {self.job_id} for {self.reconnect_for:.0f} s: {reason}",
+                url=self.url,
+            ) from reason
+        delay = retry_delay(self.policy, self.retries, None) or self.policy.maximum
+        self.retries += 1
+        return delay
 
 
 class _Base:
@@ -322,31 +371,20 @@ class Client(_Base):
         """The job now and after every change (server-sent events), ending after a final state. When the
         stream drops while the job is not finished (a restart of the server), it reconnects with backoff
         (sending Last-Event-ID) for up to ``reconnect_for`` seconds, then raises APIConnectionError."""
-        path = f"/v1/jobs/{_check_job_id(job_id)}/events"
-        last_event_id: str | None = None
-        dropped_at: float | None = None
-        retries = 0
-        policy = RetryPolicy(max_retries=1_000_000, initial=0.25, maximum=4.0)
+        stream = _WatchedStream(job_id, self.base_url, reconnect_for)
         while True:
-            headers = {**self._headers(), "Accept": "text/event-stream"}
-            if last_event_id:
-                headers["Last-Event-ID"] = last_event_id
             try:
                 with connect_sse(
-                    self._http, "GET", path, headers=headers, timeout=self._watch_timeout()
+                    self._http, "GET", stream.path, headers=stream.headers(self._headers()),
+                    timeout=self._watch_timeout(),
                 ) as source:
                     if not source.response.is_success:
                         source.response.read()
-                        failure = errors.error_from_response(source.response)
-                        if not should_retry_status(source.response.status_code):
-                            raise failure
-                        raise httpx.RemoteProtocolError(str(failure))
+                        stream.refuse(source.response)
                     for event in source.iter_sse():
-                        job = self._event_job(event)
+                        job = stream.job_of(event)
                         if job is None:
                             continue
-                        last_event_id = event.id or last_event_id
-                        dropped_at, retries = None, 0
                         yield job
                         if job.state.is_final:
                             return
@@ -354,16 +392,7 @@ class Client(_Base):
                 reason: Exception = error
             else:
                 reason = httpx.RemoteProtocolError("the event stream ended before the job did")
-            now = time.monotonic()
-            dropped_at = dropped_at or now
-            if now - dropped_at > reconnect_for:
-                raise errors.APIConnectionError(
-                    f"lost the event stream of job {job_id} for {reconnect_for:.0f} s: {reason}",
-                    url=self.base_url + path,
-                ) from reason
-            delay = retry_delay(policy, retries, None) or policy.maximum
-            retries += 1
-            self._sleep(delay)
+            self._sleep(stream.delay_after_drop(reason))
 
     @staticmethod
     def _event_job(event: ServerSentEvent) -> Job | None:
@@ -576,31 +605,20 @@ class AsyncClient(_Base):
         await self._request("DELETE", f"/v1/jobs/{_check_job_id(job_id)}")
 
     async def watch(self, job_id: str, *, reconnect_for: float = WATCH_RECONNECT_FOR) -> AsyncIterator[Job]:
-        path = f"/v1/jobs/{_check_job_id(job_id)}/events"
-        last_event_id: str | None = None
-        dropped_at: float | None = None
-        retries = 0
-        policy = RetryPolicy(max_retries=1_000_000, initial=0.25, maximum=4.0)
+        stream = _WatchedStream(job_id, self.base_url, reconnect_for)
         while True:
-            headers = {**self._headers(), "Accept": "text/event-stream"}
-            if last_event_id:
-                headers["Last-Event-ID"] = last_event_id
             try:
                 async with aconnect_sse(
-                    self._http, "GET", path, headers=headers, timeout=self._watch_timeout()
+                    self._http, "GET", stream.path, headers=stream.headers(self._headers()),
+                    timeout=self._watch_timeout(),
                 ) as source:
                     if not source.response.is_success:
                         await source.response.aread()
-                        failure = errors.error_from_response(source.response)
-                        if not should_retry_status(source.response.status_code):
-                            raise failure
-                        raise httpx.RemoteProtocolError(str(failure))
+                        stream.refuse(source.response)
                     async for event in source.aiter_sse():
-                        job = Client._event_job(event)
+                        job = stream.job_of(event)
                         if job is None:
                             continue
-                        last_event_id = event.id or last_event_id
-                        dropped_at, retries = None, 0
                         yield job
                         if job.state.is_final:
                             return
@@ -608,16 +626,7 @@ class AsyncClient(_Base):
                 reason: Exception = error
             else:
                 reason = httpx.RemoteProtocolError("the event stream ended before the job did")
-            now = time.monotonic()
-            dropped_at = dropped_at or now
-            if now - dropped_at > reconnect_for:
-                raise errors.APIConnectionError(
-                    f"lost the event stream of job {job_id} for {reconnect_for:.0f} s: {reason}",
-                    url=self.base_url + path,
-                ) from reason
-            delay = retry_delay(policy, retries, None) or policy.maximum
-            retries += 1
-            await self._sleep(delay)
+            await self._sleep(stream.delay_after_drop(reason))
 
     async def wait(
         self,
