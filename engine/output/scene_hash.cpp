@@ -83,6 +83,8 @@ void hash_scene_content(Sha256& hash, const RenderScene& scene) {
   hash_vector(hash, scene.triangle_material);
   for (const std::vector<float>& set : scene.extra_uvs) hash_vector(hash, set);
   hash_vector(hash, scene.colors);
+  // Only when present, so that the hashes of scenes without TANGENT stay what they were before it was read.
+  if (!scene.tangents.empty()) hash_vector(hash, scene.tangents);
   hash_ints(hash, {int32_t(scene.cull_back_faces)});
   for (const Material& m : scene.materials) {
     for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,

@@ -235,13 +235,29 @@ Vec3f SurfaceShader::interpolated_normal(const SurfaceHit& h) const {
   return ns;
 }
 
-Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
-  const Material& m = *h.material;
-  // The tangent frame follows the UV set the normal texture reads (its transform's rotation is not applied
-  // to the frame).
-  const std::vector<float>* set = scene_.uv_set(m.normal_texture.tex_coord);
-  if (set == nullptr) return n;
-  const std::vector<float>& uvs = *set;
+bool SurfaceShader::file_tangent_frame(const SurfaceHit& h, const Vec3f& n, Vec3f& t, Vec3f& b) const {
+  if (scene_.tangents.empty()) return false;
+  const uint32_t* idx = &scene_.mesh.indices[3 * size_t(h.triangle)];
+  const float* t0 = &scene_.tangents[4 * size_t(idx[0])];
+  const float* t1 = &scene_.tangents[4 * size_t(idx[1])];
+  const float* t2 = &scene_.tangents[4 * size_t(idx[2])];
+  if (t0[3] == 0.f || t1[3] == 0.f || t2[3] == 0.f) return false;  // a corner without a usable TANGENT
+  const float b0 = 1.f - h.b1 - h.b2;
+  const Vec3f interpolated = Vec3f{t0[0], t0[1], t0[2]} * b0 + Vec3f{t1[0], t1[1], t1[2]} * h.b1 +
+                             Vec3f{t2[0], t2[1], t2[2]} * h.b2;
+  // Gram-Schmidt against the shading normal, as MikkTSpace-baked maps expect.
+  t = interpolated - n * dot(n, interpolated);
+  if (!nonzero_finite(t)) return false;
+  t = normalize(t);
+  // glTF 2.0 "Meshes", TANGENT: "bitangent vectors MUST be computed by taking the cross product of the normal
+  // and tangent XYZ vectors and multiplying it against the W component". The corners share one w in any
+  // sane export; the first corner's decides.
+  b = cross(n, t) * (t0[3] < 0.f ? -1.f : 1.f);
+  return true;
+}
+
+bool SurfaceShader::uv_tangent_frame(const SurfaceHit& h, const Vec3f& n, const std::vector<float>& uvs, Vec3f& t,
+                                     Vec3f& b) const {
   const TriangleMesh& mesh = scene_.mesh;
   const uint32_t* idx = &mesh.indices[3 * size_t(h.triangle)];
   const Vec3f dp1 = mesh.positions[idx[1]] - mesh.positions[idx[0]];
@@ -251,16 +267,28 @@ Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
   const float du2 = uvs[2 * idx[2]] - uvs[2 * idx[0]];
   const float dv2 = uvs[2 * idx[2] + 1] - uvs[2 * idx[0] + 1];
   const float det = du1 * dv2 - du2 * dv1;
-  if (!(std::fabs(det) > 0.f)) return n;  // UVs without area: no tangent frame, keep the interpolated normal
+  if (!(std::fabs(det) > 0.f)) return false;  // UVs without area: no tangent frame
   // The tangent is dp/du and the bitangent the image's "up", -dp/dv: glTF's v axis points down the image
   // while normal maps store +Y up (glTF 2.0, 3.9.3; the tangent frame MikkTSpace gives after the V flip).
   const Vec3f dpdu = (dp1 * dv2 - dp2 * dv1) * (1.f / det);
   const Vec3f dpdv = (dp2 * du1 - dp1 * du2) * (1.f / det);
-  Vec3f t = dpdu - n * dot(n, dpdu);
-  if (!nonzero_finite(t)) return n;
+  t = dpdu - n * dot(n, dpdu);
+  if (!nonzero_finite(t)) return false;
   t = normalize(t);
-  Vec3f b = cross(n, t);
+  b = cross(n, t);
   if (dot(b, dpdv) > 0.f) b = -b;  // mirrored UVs
+  return true;
+}
+
+Vec3f SurfaceShader::normal_mapped(const SurfaceHit& h, const Vec3f& n) const {
+  const Material& m = *h.material;
+  // The tangent frame is the file's TANGENT where it has one (glTF 2.0: "When tangents are not specified,
+  // client implementations SHOULD calculate tangents"), else the frame of the UV set the normal texture reads
+  // (its transform's rotation is not applied to the frame).
+  const std::vector<float>* set = scene_.uv_set(m.normal_texture.tex_coord);
+  if (set == nullptr) return n;
+  Vec3f t, b;
+  if (!file_tangent_frame(h, n, t, b) && !uv_tangent_frame(h, n, *set, t, b)) return n;
   const Rgba tex = lookup(m.normal_texture, h);
   const float x = (2.f * tex[0] - 1.f) * m.normal_scale;
   const float y = (2.f * tex[1] - 1.f) * m.normal_scale;
@@ -354,6 +382,10 @@ void validate_render_scene(const RenderScene& scene) {
       throw SceneError(where + std::to_string(scene.extra_uvs[k].size()) + " TEXCOORD_" + std::to_string(k + 1) +
                        " values for " + std::to_string(vertices) + " vertices (2 per vertex expected)");
     }
+  }
+  if (!scene.tangents.empty() && scene.tangents.size() != 4 * vertices) {
+    throw SceneError(where + std::to_string(scene.tangents.size()) + " TANGENT values for " +
+                     std::to_string(vertices) + " vertices (4 per vertex expected)");
   }
   if (!scene.colors.empty() && scene.colors.size() != 4 * vertices) {
     throw SceneError(where + std::to_string(scene.colors.size()) + " COLOR_0 values for " + std::to_string(vertices) +

@@ -86,6 +86,11 @@ class SurfaceShader {
   void slot_uv(const TextureSlot& slot, const SurfaceHit& hit, float& u, float& v, UvDerivatives& d) const;
   Vec3f interpolated_normal(const SurfaceHit& hit) const;
   Vec3f normal_mapped(const SurfaceHit& hit, const Vec3f& n) const;
+  /// The tangent t and bitangent b around unit n at the hit: from the file's TANGENT, or from the UVs' dp/du
+  /// and dp/dv. False when there is none (no TANGENT; UVs without area).
+  bool file_tangent_frame(const SurfaceHit& hit, const Vec3f& n, Vec3f& t, Vec3f& b) const;
+  bool uv_tangent_frame(const SurfaceHit& hit, const Vec3f& n, const std::vector<float>& uvs, Vec3f& t,
+                        Vec3f& b) const;
 
   const RenderScene& scene_;
   SurfaceFeatures features_;

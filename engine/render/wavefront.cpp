@@ -8,14 +8,12 @@
 #include "rays/ray_generation.h"
 #include "render/bsdf.h"
 #include "render/sampling.h"
+#include "render/shading_normal.h"
 
 namespace dacrt {
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-/// A shading normal this close to perpendicular to wo (or behind it) gives way to the geometric normal:
-/// interpolated and mapped normals can face away from a ray that still hits the front of the triangle.
-constexpr float kMinShadingCosine = 1e-4f;
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point start) {
@@ -416,8 +414,9 @@ void WavefrontIntegrator::shade(int bounce, WaveFilm& film, Counters& counters) 
 
       const bool front = dot(wo, h.ng) > 0.f;
       const Vec3f ng = front ? h.ng : -h.ng;
-      Vec3f ns = front ? h.ns : -h.ns;
-      if (dot(wo, ns) <= kMinShadingCosine) ns = ng;
+      // Interpolated and mapped normals can face away from a ray that still hits the front of the triangle,
+      // or mirror it into the surface: bent back toward ng just enough (render/shading_normal.h).
+      const Vec3f ns = reflection_safe_shading_normal(ng, wo, front ? h.ns : -h.ns);
       const Frame frame(ns);
       const Vec3f wo_local = frame.to_local(wo);
       const BsdfParams params = shader.bsdf_params(h);

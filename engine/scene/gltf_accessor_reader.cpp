@@ -281,21 +281,42 @@ std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_ind
   return positions;
 }
 
-std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+namespace {
+
+/// NORMAL (VEC3) or TANGENT (VEC4), `components` floats per element: FLOAT in core glTF, or the normalized
+/// BYTE and SHORT of KHR_mesh_quantization. Returned as stored (not renormalised, non-finite values kept).
+std::vector<float> read_directions(const tinygltf::Model& model, int accessor_index, const std::string& where,
+                                   int components, const char* attribute) {
   const std::string what = check_accessor(model, accessor_index, where);
   const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
   const int type = accessor.componentType;
-  // Core glTF stores normals as FLOAT; KHR_mesh_quantization adds normalized BYTE and SHORT.
   const bool quantized = (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT) &&
                          accessor.normalized;
   if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !quantized) {
-    fail(what, std::string("NORMAL components must be FLOAT (or KHR_mesh_quantization's normalized BYTE or "
-                           "SHORT), not ") + (accessor.normalized ? "normalized " : "") + component_type_name(type));
+    fail(what, std::string(attribute) + " components must be FLOAT (or KHR_mesh_quantization's normalized BYTE or "
+                                        "SHORT), not " + (accessor.normalized ? "normalized " : "") +
+                   component_type_name(type));
   }
-  const AccessorLayout layout = vector_layout(model, accessor, 3, "NORMAL", what);
-  std::vector<Vec3f> normals(accessor.count);
-  decode_vectors(layout, accessor, 3, [&](size_t i, const float* v) { normals[i] = {v[0], v[1], v[2]}; });
+  const AccessorLayout layout = vector_layout(model, accessor, components, attribute, what);
+  const auto n = size_t(components);
+  std::vector<float> values(n * accessor.count, 0.f);
+  decode_vectors(layout, accessor, components, [&](size_t i, const float* v) {
+    for (size_t c = 0; c < n; ++c) values[n * i + c] = v[c];
+  });
+  return values;
+}
+
+}  // namespace
+
+std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const std::vector<float> values = read_directions(model, accessor_index, where, 3, "NORMAL");
+  std::vector<Vec3f> normals(values.size() / 3);
+  for (size_t i = 0; i < normals.size(); ++i) normals[i] = {values[3 * i], values[3 * i + 1], values[3 * i + 2]};
   return normals;
+}
+
+std::vector<float> read_tangents(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  return read_directions(model, accessor_index, where, 4, "TANGENT");
 }
 
 std::vector<float> read_texcoords(const tinygltf::Model& model, int accessor_index, const std::string& where) {

@@ -25,6 +25,10 @@ std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_ind
 /// Returned as stored (not renormalised, non-finite values kept).
 std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where);
 
+/// Reads accessor `accessor_index` as VEC4 tangents, four floats per element (x, y, z, w; w = +-1 is the
+/// bitangent's handedness): FLOAT, or normalized BYTE/SHORT (KHR_mesh_quantization). Returned as stored.
+std::vector<float> read_tangents(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
 /// Reads accessor `accessor_index` as VEC2 texture coordinates, two floats per element (u, v): FLOAT,
 /// UNSIGNED_BYTE/UNSIGNED_SHORT (normalized to [0, 1] in core glTF), or BYTE/SHORT and unnormalized integers
 /// (KHR_mesh_quantization).

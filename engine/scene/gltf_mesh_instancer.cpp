@@ -22,6 +22,7 @@ MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& so
     for (const tinygltf::Primitive& primitive : mesh.primitives) {
       for (const auto& [name, accessor] : primitive.attributes) {
         if (name == "COLOR_0") has_colors_ = true;
+        if (name == "TANGENT") has_tangents_ = true;
         if (name.rfind("TEXCOORD_", 0) != 0) continue;
         const std::string digits = name.substr(9);
         if (digits.empty() || digits.size() > 2 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -104,8 +105,29 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
     shading_.extra_uvs[k].insert(shading_.extra_uvs[k].end(), local.extra_uvs[k].begin(), local.extra_uvs[k].end());
   }
   shading_.colors.insert(shading_.colors.end(), local.colors.begin(), local.colors.end());
+  add_tangents(local, world);
   shading_.triangle_material.insert(shading_.triangle_material.end(), local.triangle_material.begin(),
                                     local.triangle_material.end());
+}
+
+void MeshInstancer::add_tangents(const LocalMesh& local, const Mat4d& world) {
+  if (!has_tangents_) return;
+  // Tangents are directions in the surface: they transform by the linear part itself (glTF 2.0,
+  // "Transformations"). A mirroring matrix flips the frame's handedness, which w carries: cross(M n, M t) =
+  // det(M) M^-T cross(n, t), so the bitangent cross(n, t) w keeps its world direction with w sign(det).
+  const auto& m = world.m;
+  const float sign = world.determinant3() < 0.0 ? -1.f : 1.f;
+  for (size_t v = 0; v < local.positions.size(); ++v) {
+    const float* t = &local.tangents[4 * v];
+    double w[3];
+    for (int i = 0; i < 3; ++i) w[i] = m[i][0] * t[0] + m[i][1] * t[1] + m[i][2] * t[2];
+    const double len = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    // Absent (all zero), non-finite, flattened by the node or without a handedness: no tangent, so the
+    // renderer falls back to the frame of the UVs.
+    const bool usable = len > 0.0 && std::isfinite(len) && std::isfinite(t[3]) && t[3] != 0.f;
+    for (int i = 0; i < 3; ++i) shading_.tangents.push_back(usable ? float(w[i] / len) : 0.f);
+    shading_.tangents.push_back(usable ? (t[3] < 0.f ? -sign : sign) : 0.f);
+  }
 }
 
 const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
@@ -152,6 +174,7 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
   gather(local.uvs, 2);
   for (std::vector<float>& set : local.extra_uvs) gather(set, 2);
   gather(local.colors, 4);
+  gather(local.tangents, 4);
 }
 
 void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
@@ -175,13 +198,14 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
         << " materials)";
     throw SceneError(msg.str());
   }
-  VertexKey key{position->second, -1, -1, -1, {}};
+  VertexKey key{position->second, -1, -1, -1, -1, {}};
   if (shading) {
     auto accessor_of = [&](const std::string& name) {
       const auto found = primitive.attributes.find(name);
       return found == primitive.attributes.end() ? -1 : found->second;
     };
     key.normal = accessor_of("NORMAL");
+    key.tangent = accessor_of("TANGENT");
     key.color = accessor_of("COLOR_0");
     for (size_t k = 0; k < uv_sets_; ++k) key.texcoords.push_back(accessor_of("TEXCOORD_" + std::to_string(k)));
     key.material = material;
@@ -301,6 +325,16 @@ void MeshInstancer::read_shading_attributes(LocalMesh& local, const tinygltf::Pr
     if (non_finite > 0) {
       shading_.warnings.push_back(what + ": " + std::to_string(non_finite) + " " + name +
                                   " values are not finite; 0 replaces them");
+    }
+  }
+
+  if (has_tangents_) {
+    const std::optional<std::vector<float>> tangents =
+        read_attribute("TANGENT", 4, [&](int a, const std::string& w) { return read_tangents(model_, a, w); });
+    if (tangents) {
+      local.tangents.insert(local.tangents.end(), tangents->begin(), tangents->end());
+    } else {
+      local.tangents.resize(local.tangents.size() + 4 * vertex_count, 0.f);
     }
   }
 

@@ -3,8 +3,8 @@
 // primitives are read once (TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN; points and lines skipped), checked
 // (indices in range, used vertices finite), reduced to the vertices they use, then copied out per instance.
 // With Attributes::shading it also carries what the renderer shades with: normals (transformed by the inverse
-// transpose of the node's matrix, or computed in world space), every TEXCOORD_n, COLOR_0 and each triangle's
-// material.
+// transpose of the node's matrix, or computed in world space), TANGENT (transformed by the matrix), every
+// TEXCOORD_n, COLOR_0 and each triangle's material.
 
 #include <cstdint>
 #include <functional>
@@ -24,7 +24,7 @@ class MeshInstancer {
  public:
   enum class Attributes {
     positions,  ///< only what tracers need
-    shading,    ///< also NORMAL, TEXCOORD_n, COLOR_0 and materials (see Shading)
+    shading,    ///< also NORMAL, TANGENT, TEXCOORD_n, COLOR_0 and materials (see Shading)
   };
 
   /// Per vertex of take()'s mesh and per triangle, with Attributes::shading (empty otherwise).
@@ -34,6 +34,8 @@ class MeshInstancer {
     std::vector<std::vector<float>> extra_uvs;  ///< [k]: TEXCOORD_(k+1), 2 per vertex (0 where absent); one
                                                 ///< set per index some primitive of the file has
     std::vector<float> colors;           ///< COLOR_0, 4 per vertex (1 where absent); empty if no primitive has it
+    std::vector<float> tangents;         ///< TANGENT, world space: unit xyz and w = +-1 per vertex, all 0 where
+                                         ///< absent or unusable; empty if no primitive has it
     std::vector<int> triangle_material;  ///< the primitive's material index (checked), -1 for none
     std::vector<std::string> warnings;   ///< data that was replaced (unusable normals, non-finite uvs)
   };
@@ -74,19 +76,20 @@ class MeshInstancer {
     std::vector<float> uvs;          ///< 2 per vertex
     std::vector<std::vector<float>> extra_uvs;  ///< TEXCOORD_1.., 2 per vertex each
     std::vector<float> colors;       ///< COLOR_0, 4 per vertex (when the file has any)
+    std::vector<float> tangents;     ///< TANGENT as stored, 4 per vertex (when the file has any; 0 where absent)
     std::vector<int> triangle_material;
   };
   /// Primitives share vertices only when they read the same accessors and use the same material (positions
   /// only: the same POSITION accessor), so a vertex never mixes attributes of two materials.
   struct VertexKey {
-    int position, normal, color, material;
+    int position, normal, tangent, color, material;
     std::vector<int> texcoords;  ///< TEXCOORD_0.. accessors (-1: absent)
     bool operator==(const VertexKey&) const = default;
   };
   struct VertexKeyHash {
     size_t operator()(const VertexKey& k) const {
       size_t h = std::hash<int>()(k.position);
-      for (int v : {k.normal, k.color, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
+      for (int v : {k.normal, k.tangent, k.color, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
       for (int v : k.texcoords) h = h * 1000003u ^ std::hash<int>()(v);
       return h;
     }
@@ -104,6 +107,7 @@ class MeshInstancer {
                      const std::string& what);
   void read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
                                const std::string& what);
+  void add_tangents(const LocalMesh& local, const Mat4d& world);
   void add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Vec3f>& world_positions,
                    const std::vector<uint32_t>& world_indices);
 
@@ -112,7 +116,8 @@ class MeshInstancer {
   Attributes attributes_;
   MissingNormals missing_normals_;
   size_t uv_sets_ = 1;       ///< TEXCOORD_0 .. TEXCOORD_(uv_sets_ - 1): the highest index any primitive has
-  bool has_colors_ = false;  ///< some primitive has COLOR_0
+  bool has_colors_ = false;    ///< some primitive has COLOR_0
+  bool has_tangents_ = false;  ///< some primitive has TANGENT
   std::vector<std::optional<LocalMesh>> cache_;
   TriangleMesh mesh_;
   Shading shading_;

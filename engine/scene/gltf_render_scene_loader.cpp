@@ -81,6 +81,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   scene.uvs = std::move(shading.uvs);
   scene.extra_uvs = std::move(shading.extra_uvs);
   scene.colors = std::move(shading.colors);
+  scene.tangents = std::move(shading.tangents);
   scene.cull_back_faces = true;  // glTF 2.0 "Double Sided": counter-clockwise winding is the front
   scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
 

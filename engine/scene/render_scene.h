@@ -95,6 +95,8 @@ struct RenderScene {
   std::vector<float> uvs;             ///< 2 per vertex (TEXCOORD_0), 0 when absent
   std::vector<std::vector<float>> extra_uvs;  ///< extra_uvs[k]: TEXCOORD_(k+1), 2 per vertex, 0 when absent
   std::vector<float> colors;          ///< COLOR_0, 4 per vertex (RGBA, alpha 1 for VEC3), 1 when absent; empty: none
+  std::vector<float> tangents;        ///< TANGENT, 4 per vertex: unit xyz, w = +-1 the bitangent's handedness;
+                                      ///< all 0 where absent (normal maps then use the UVs' frame); empty: none
   std::vector<uint32_t> triangle_material;  ///< per triangle, into materials
   std::vector<Material> materials;    ///< never empty: a default grey material when the file has none
   std::vector<ImageRGBA> textures;    ///< decoded, see Material for colour spaces

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "math/bbox.h"
@@ -39,9 +40,9 @@ inline int material_named(const RenderScene& scene, const std::string& name) {
   return -1;
 }
 
-/// World-space bounds of each connected component (triangles sharing a vertex) of the triangles of material
-/// `material`, in the order of their first triangle.
-inline std::vector<BBox3f> components_of(const RenderScene& scene, int material) {
+/// The world-space vertices of each connected component (triangles sharing a vertex, or a position) of the
+/// triangles of material `material`, in the order of their first triangle.
+inline std::vector<std::vector<Vec3f>> component_vertices(const RenderScene& scene, int material) {
   const size_t vertices = scene.mesh.positions.size();
   std::vector<uint32_t> parent(vertices);
   std::iota(parent.begin(), parent.end(), 0u);
@@ -69,19 +70,42 @@ inline std::vector<BBox3f> components_of(const RenderScene& scene, int material)
     if (scene.mesh.positions[used[i]] == scene.mesh.positions[used[i - 1]]) parent[find(used[i])] = find(used[i - 1]);
   }
   std::vector<uint32_t> roots;
-  std::vector<BBox3f> boxes;
+  std::vector<std::vector<Vec3f>> parts;
   for (size_t t : triangles) {
     const uint32_t root = find(scene.mesh.indices[3 * t]);
     auto at = std::find(roots.begin(), roots.end(), root);
     if (at == roots.end()) {
       roots.push_back(root);
-      boxes.emplace_back();
+      parts.emplace_back();
       at = roots.end() - 1;
     }
-    BBox3f& box = boxes[size_t(at - roots.begin())];
-    for (int k = 0; k < 3; ++k) box.extend(scene.mesh.vertex(t, k));
+    std::vector<Vec3f>& part = parts[size_t(at - roots.begin())];
+    for (int k = 0; k < 3; ++k) part.push_back(scene.mesh.vertex(t, k));
+  }
+  return parts;
+}
+
+/// World-space bounds of each component of component_vertices().
+inline std::vector<BBox3f> components_of(const RenderScene& scene, int material) {
+  std::vector<BBox3f> boxes;
+  for (const std::vector<Vec3f>& part : component_vertices(scene, material)) {
+    BBox3f& box = boxes.emplace_back();
+    for (const Vec3f& p : part) box.extend(p);
   }
   return boxes;
+}
+
+/// The bounds of the UVs (TEXCOORD_0) of the material's triangles, as (u, v) in x and y.
+inline BBox3f uv_bounds_of(const RenderScene& scene, int material) {
+  BBox3f box;
+  for (size_t t = 0; t < scene.mesh.triangle_count(); ++t) {
+    if (int(scene.triangle_material[t]) != material) continue;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = scene.mesh.indices[3 * t + size_t(k)];
+      box.extend(Vec3f{scene.uvs[2 * v], scene.uvs[2 * v + 1], 0.f});
+    }
+  }
+  return box;
 }
 
 /// A camera on the +z side of the box looking down -z at its centre, framing its x-y extent (the test
