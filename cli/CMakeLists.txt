@@ -1,6 +1,8 @@
-# dacrt-render: the command-line renderer (the service calls the same render()).
+# dacrt-render: the command-line renderer (the service calls the same render()); dacrt-merge: partial renders
+# of one job (sample ranges) merged into the whole job's image.
 # Everything but main() is a library, so the tests can check option parsing and hashing without a process.
 add_library(dacrt_cli STATIC
+  merge_command.cpp
   render_options.cpp
   render_command.cpp
   render_estimate.cpp
@@ -19,3 +21,9 @@ add_executable(dacrt-render
 )
 target_link_libraries(dacrt-render PRIVATE dacrt::cli)
 install(TARGETS dacrt-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(dacrt-merge
+  dacrt_merge_main.cpp
+)
+target_link_libraries(dacrt-merge PRIVATE dacrt::cli)
+install(TARGETS dacrt-merge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

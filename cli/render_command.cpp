@@ -120,8 +120,13 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
 void print_summary(const RenderScene& scene, const RenderSettings& s, const RenderResult& result,
                    const std::optional<ImageDifference>& difference, const std::string& written) {
   const RenderStatistics& st = result.statistics;
-  std::printf("%s (%s, %zu triangles): %dx%d, %d spp, %d bounces, %s, %d threads\n", scene.name.c_str(),
-              scene.source.c_str(), scene.mesh.triangle_count(), s.width, s.height, s.spp, s.bounces,
+  const std::string samples = s.samples_taken() == s.spp
+                                  ? std::to_string(s.spp) + " spp"
+                                  : "samples [" + std::to_string(s.sample_begin) + ", " +
+                                        std::to_string(s.sample_begin + s.samples_taken()) + ") of " +
+                                        std::to_string(s.spp) + " spp";
+  std::printf("%s (%s, %zu triangles): %dx%d, %s, %d bounces, %s, %d threads\n", scene.name.c_str(),
+              scene.source.c_str(), scene.mesh.triangle_count(), s.width, s.height, samples.c_str(), s.bounces,
               s.method.c_str(), s.threads);
   std::printf("  %s: total %s (trace %s, shade %s, build %s), %.2f M rays at %.2f M rays/s, peak %.0f MiB\n",
               s.method.c_str(), seconds(st.total_ms).c_str(), seconds(st.trace_ms).c_str(),

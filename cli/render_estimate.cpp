@@ -6,7 +6,9 @@
 
 namespace dacrt::cli {
 
-uint64_t job_samples(const RenderSettings& s) { return uint64_t(s.width) * uint64_t(s.height) * uint64_t(s.spp); }
+uint64_t job_samples(const RenderSettings& s) {
+  return uint64_t(s.width) * uint64_t(s.height) * uint64_t(s.samples_taken());
+}
 
 std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job, uint64_t samples) {
   if (job_samples(job) <= kSamplesWithoutEstimate) return std::nullopt;
@@ -16,6 +18,7 @@ std::optional<RenderSettings> estimate_probe_settings(const RenderSettings& job,
   probe.width = std::max(1, int(std::lround(job.width * scale)));
   probe.height = std::max(1, int(std::lround(job.height * scale)));
   probe.spp = 1;
+  probe.sample_begin = probe.sample_count = 0;
   probe.aovs = false;
   return probe;
 }

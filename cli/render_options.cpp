@@ -132,6 +132,13 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   add_integer(app, "--width", s.width, 1, kMaxImageSize, "W", "image width in pixels")->group(job);
   add_integer(app, "--height", s.height, 1, kMaxImageSize, "H", "image height in pixels")->group(job);
   add_integer(app, "--spp", s.spp, 1, kMaxSpp, "N", "samples per pixel")->group(job);
+  add_integer(app, "--sample-begin", s.sample_begin, 0, kMaxSpp - 1, "B",
+              "render only samples B, B+1, ... of the --spp (a part of the job, for dacrt-merge)")
+      ->group(job);
+  add_integer(app, "--sample-count", s.sample_count, 0, kMaxSpp, "N",
+              "how many samples from --sample-begin, 0 = to --spp; the EXR holds their mean and\n"
+              "dacrt/sampleBegin, dacrt/sampleCount")
+      ->group(job);
   add_integer(app, "--bounces", s.bounces, 0, kMaxBounces, "B",
               "maximum path depth; 0 shows emitters and the environment only")
       ->group(job);
@@ -324,11 +331,15 @@ void check_job_limits(const RenderOptions& o) {
   check_at_most("--width", s.width, limits.max_image_side);
   check_at_most("--height", s.height, limits.max_image_side);
   const bool rendered_reference = o.sweep.enabled && o.reference_path.empty();
-  const int spp = !o.sweep.enabled    ? s.spp
+  // A part of a job (--sample-begin/--sample-count) costs its own samples.
+  const int spp = !o.sweep.enabled    ? s.samples_taken()
                   : rendered_reference ? std::max(o.sweep.reference_spp, o.sweep.spp_max)
                                        : o.sweep.spp_max;
   const int bounces = o.sweep.enabled ? o.sweep.bounces_max : s.bounces;
-  const char* spp_option = rendered_reference ? "--reference-spp" : o.sweep.enabled ? "--spp-max" : "--spp";
+  const char* spp_option = rendered_reference ? "--reference-spp"
+                           : o.sweep.enabled  ? "--spp-max"
+                           : s.sample_count > 0 ? "--sample-count"
+                                                : "--spp";
   check_at_most(spp_option, spp, limits.max_spp);
   check_at_most(o.sweep.enabled ? "--bounces-max" : "--bounces", bounces, limits.max_bounces);
   const uint64_t samples = uint64_t(s.width) * uint64_t(s.height) * uint64_t(spp);
@@ -411,7 +422,20 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
   }
   resolve_camera(app, raw, o.settings);
 
+  const RenderSettings& js = o.settings;
+  if (js.sample_begin >= js.spp) {
+    throw std::invalid_argument("--sample-begin: " + std::to_string(js.sample_begin) + " is not below --spp " +
+                                std::to_string(js.spp));
+  }
+  if (js.sample_count > js.spp - js.sample_begin) {
+    throw std::invalid_argument("--sample-count: samples " + std::to_string(js.sample_begin) + " + " +
+                                std::to_string(js.sample_count) + " run past --spp " + std::to_string(js.spp));
+  }
   SweepOptions& sw = o.sweep;
+  if (sw.enabled && (app.count("--sample-begin") || app.count("--sample-count"))) {
+    throw std::invalid_argument(std::string(app.count("--sample-begin") ? "--sample-begin" : "--sample-count") +
+                                " is not valid with --sweep (a sweep renders whole jobs)");
+  }
   if (!sw.enabled) {
     for (const std::string& option : sweep_only_options()) {
       if (app.count(option)) throw std::invalid_argument(option + " is only valid with --sweep");

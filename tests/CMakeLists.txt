@@ -21,9 +21,10 @@ include(GoogleTest)
 gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
 # tests/cli runs the built program as a user would, and links its library for the in-process checks.
 target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli dacrt::command_line)
-add_dependencies(dacrt_tests dacrt-render)
+add_dependencies(dacrt_tests dacrt-render dacrt-merge)
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"
+  DACRT_MERGE_EXE="$<TARGET_FILE:dacrt-merge>"
   DACRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DACRT_PROJECT_VERSION="${PROJECT_VERSION}")
 
@@ -32,7 +33,7 @@ add_subdirectory(server)
 
 # install() rules: the programs installed into a temporary prefix, and the installed dacrt-render run from there
 # (it needs every program built: run it after a full build).
-set(DACRT_INSTALLED_PROGRAMS dacrt-render dacrt-server)
+set(DACRT_INSTALLED_PROGRAMS dacrt-render dacrt-merge dacrt-server)
 if(TARGET dacrt-bench)
   list(APPEND DACRT_INSTALLED_PROGRAMS dacrt-bench)
 endif()

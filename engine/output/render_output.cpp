@@ -1,5 +1,7 @@
 #include "output/render_output.h"
 
+#include "output/job_hash.h"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,8 +25,12 @@ ImageMetadata render_metadata(const RenderSettings& settings, const std::string&
       {"dacrt/sceneHash", scene_hash},
       {"dacrt/scene", scene_source},
       {"dacrt/version", dacrt_version()},
+      {"dacrt/jobHash", job_hash(settings, scene_hash)},
   };
-  m.ints = {{"dacrt/spp", settings.spp}, {"dacrt/bounces", settings.bounces}};
+  m.ints = {{"dacrt/spp", settings.spp},
+            {"dacrt/bounces", settings.bounces},
+            {"dacrt/sampleBegin", settings.sample_begin},
+            {"dacrt/sampleCount", settings.samples_taken()}};
   m.floats = {{"dacrt/renderTimeSeconds", float(render_seconds)}};
   return m;
 }

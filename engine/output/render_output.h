@@ -10,8 +10,9 @@
 namespace dacrt::output {
 
 /// The EXR header attributes in our "dacrt/" namespace (OpenEXR has no standard render-time attribute):
-/// dacrt/method, dacrt/sceneHash, dacrt/scene, dacrt/seed (a string: seeds are 64-bit, EXR ints 32), dacrt/version
-/// as strings; dacrt/spp, dacrt/bounces as ints; dacrt/renderTimeSeconds as a float.
+/// dacrt/method, dacrt/sceneHash, dacrt/scene, dacrt/seed (a string: seeds are 64-bit, EXR ints 32), dacrt/version,
+/// dacrt/jobHash (output/job_hash.h) as strings; dacrt/spp (the job's), dacrt/bounces, dacrt/sampleBegin and
+/// dacrt/sampleCount (the samples this image holds the mean of) as ints; dacrt/renderTimeSeconds as a float.
 ImageMetadata render_metadata(const RenderSettings& settings, const std::string& scene_source,
                               const std::string& scene_hash, double render_seconds);
 

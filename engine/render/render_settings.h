@@ -14,9 +14,19 @@
 namespace dacrt {
 
 struct RenderSettings {
+  /// The number of samples per pixel this render takes (sample_count, or spp - sample_begin when it is 0).
+  int samples_taken() const { return sample_count > 0 ? sample_count : spp - sample_begin; }
+
   int width = 512;
   int height = 512;
   int spp = 16;
+  /// The samples this render takes of the job's spp: [sample_begin, sample_begin + sample_count), sample_count 0
+  /// meaning "to spp". Random numbers are keyed by (seed, path id, bounce, dimension) with path id = sample x
+  /// pixels + pixel, so renders of disjoint ranges trace disjoint sets of the one job's paths, and their images
+  /// (means over their own samples) merge by sample-count-weighted averaging into the image of all spp
+  /// (output/render_merge.h).
+  int sample_begin = 0;
+  int sample_count = 0;
   int bounces = 4;              ///< maximum path depth: 0 = direct view of emitters and the environment only
   std::string method = "ours";  ///< afra | ours | embree (naive for tiny test scenes)
   uint64_t seed = 1;

@@ -68,6 +68,8 @@ Json job_json(const RenderSettings& s) {
       {"width", s.width},
       {"height", s.height},
       {"spp", s.spp},
+      {"sample_begin", s.sample_begin},
+      {"sample_count", s.samples_taken()},
       {"bounces", s.bounces},
       {"method", s.method},
       {"seed", s.seed},

@@ -48,6 +48,8 @@ void validate_settings(const RenderSettings& s) {
   check_range("width", s.width, 1, 16384);
   check_range("height", s.height, 1, 16384);
   check_range("spp", s.spp, 1, 65536);
+  check_range("sample_begin", s.sample_begin, 0, s.spp - 1);
+  check_range("sample_count", s.sample_count, 0, s.spp - s.sample_begin);
   check_range("bounces", s.bounces, 0, 64);
   check_range("threads", s.threads, 1, 4096);
   check_range("camera", s.camera, -1, std::numeric_limits<int>::max());
@@ -174,7 +176,11 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
                              "(set an environment radiance, or environment auto for a white sky)");
   }
   const uint64_t pixels = uint64_t(settings.width) * uint64_t(settings.height);
-  const uint64_t paths = pixels * uint64_t(settings.spp);
+  // The paths of samples [sample_begin, sample_begin + samples): ids are sample-major, so a range of samples is
+  // a range of path ids.
+  const int samples = settings.samples_taken();
+  const uint64_t first_path = pixels * uint64_t(settings.sample_begin);
+  const uint64_t paths = pixels * uint64_t(samples);
   // Ray streams index rays with 32 bits; keep a wave below that whatever max_paths_per_wave says.
   const uint64_t wave_paths = std::min<uint64_t>(settings.max_paths_per_wave, uint64_t(1) << 31);
   const uint64_t waves = (paths + wave_paths - 1) / wave_paths;
@@ -201,8 +207,8 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
   FilmAccumulator accumulator(size_t(pixels), settings.aovs);
   WaveFilm film;
   for (uint64_t w = 0; w < waves; ++w) {
-    const uint64_t first = w * wave_paths;
-    const size_t count = size_t(std::min(wave_paths, paths - first));
+    const uint64_t first = first_path + w * wave_paths;
+    const size_t count = size_t(std::min(wave_paths, first_path + paths - first));
     integrator.render_wave(first, count, w, film);
     const auto start = Clock::now();
     accumulator.add_wave(film, first, count, pixels, parallel);
@@ -216,7 +222,7 @@ RenderResult run(const RenderScene& scene, const RenderSettings& settings, const
     result.normal = ImageRGBA(settings.width, settings.height);
     result.depth = ImageRGBA(settings.width, settings.height);
   }
-  const double inv_spp = 1.0 / double(settings.spp);
+  const double inv_spp = 1.0 / double(samples);
   parallel.for_blocks(size_t(pixels), [&](size_t begin, size_t end) {
     for (size_t p = begin; p < end; ++p) {
       float* c = result.color.pixels.data() + 4 * p;

@@ -33,9 +33,10 @@ inline std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-/// Runs dacrt-render with `args`, its working folder `dir` (relative output paths land there).
-inline CliRun run_cli(const scene_testing::TempDir& dir, const std::vector<std::string>& args) {
-  std::string command = "cd " + shell_quote(dir.file("")) + " && " + shell_quote(DACRT_RENDER_EXE);
+/// Runs the program `exe` with `args`, its working folder `dir` (relative output paths land there).
+inline CliRun run_program(const std::string& exe, const scene_testing::TempDir& dir,
+                          const std::vector<std::string>& args) {
+  std::string command = "cd " + shell_quote(dir.file("")) + " && " + shell_quote(exe);
   for (const std::string& a : args) command += " " + shell_quote(a);
   const std::string out = dir.file("cli.stdout"), err = dir.file("cli.stderr");
   command += " > " + shell_quote(out) + " 2> " + shell_quote(err) + " < /dev/null";
@@ -45,6 +46,11 @@ inline CliRun run_cli(const scene_testing::TempDir& dir, const std::vector<std::
   run.out = read_text(out);
   run.err = read_text(err);
   return run;
+}
+
+/// Runs dacrt-render with `args` in `dir`.
+inline CliRun run_cli(const scene_testing::TempDir& dir, const std::vector<std::string>& args) {
+  return run_program(DACRT_RENDER_EXE, dir, args);
 }
 
 /// The arguments of a small, fast render of the default scene: Cornell box, 32x32, 4 spp, 3 bounces.
