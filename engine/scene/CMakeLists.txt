@@ -8,6 +8,8 @@ add_library(dacrt_scene STATIC
   gltf_model_file.cpp
   gltf_accessor_reader.cpp
   gltf_scene_graph.cpp
+  gltf_animation.cpp
+  keyframe_interpolation.cpp
   gltf_mesh_instancer.cpp
   gltf_camera_pose.cpp
   gltf_geometry_loader.cpp

@@ -235,12 +235,14 @@ float decode_component(const unsigned char* p, int component_type, bool normaliz
   }
 }
 
-/// The checked layout of an accessor of `components`-vectors (VEC2, VEC3 or VEC4) whose component type the caller
+/// The checked layout of an accessor of `components`-vectors (SCALAR, VEC2, VEC3 or VEC4) whose component type the caller
 /// has checked. Called before anything is allocated for the elements, so a huge count fails here first.
 AccessorLayout vector_layout(const tinygltf::Model& model, const tinygltf::Accessor& accessor, int components,
                              const char* attribute, const std::string& what) {
-  const int expected_type =
-      components == 2 ? TINYGLTF_TYPE_VEC2 : (components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4);
+  const int expected_type = components == 1   ? TINYGLTF_TYPE_SCALAR
+                            : components == 2 ? TINYGLTF_TYPE_VEC2
+                            : components == 3 ? TINYGLTF_TYPE_VEC3
+                                              : TINYGLTF_TYPE_VEC4;
   if (accessor.type != expected_type) {
     fail(what, std::string(attribute) + " must be " + type_name(expected_type) + ", not " + type_name(accessor.type));
   }
@@ -307,6 +309,27 @@ std::vector<float> read_directions(const tinygltf::Model& model, int accessor_in
 }
 
 }  // namespace
+
+std::vector<float> read_animation_values(const tinygltf::Model& model, int accessor_index, const std::string& where,
+                                         int components, bool normalized_integers, const char* what_values) {
+  const std::string what = check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  const int type = accessor.componentType;
+  const bool integer = type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                       type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !(normalized_integers && integer && accessor.normalized)) {
+    fail(what, std::string(what_values) + " components must be FLOAT" +
+                   (normalized_integers ? " or a normalized 8- or 16-bit integer" : "") + ", not " +
+                   (accessor.normalized ? "normalized " : "") + component_type_name(type));
+  }
+  const AccessorLayout layout = vector_layout(model, accessor, components, what_values, what);
+  const auto n = size_t(components);
+  std::vector<float> values(n * accessor.count, 0.f);
+  decode_vectors(layout, accessor, components, [&](size_t i, const float* v) {
+    for (size_t c = 0; c < n; ++c) values[n * i + c] = v[c];
+  });
+  return values;
+}
 
 std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {
   const std::vector<float> values = read_directions(model, accessor_index, where, 3, "NORMAL");

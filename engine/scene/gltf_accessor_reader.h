@@ -25,6 +25,12 @@ std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_ind
 /// Returned as stored (not renormalised, non-finite values kept).
 std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where);
 
+/// Reads an animation sampler's input or output: `components` floats per element (1 = SCALAR, 3 = VEC3,
+/// 4 = VEC4, checked), FLOAT, or with `normalized_integers` also normalized BYTE/UNSIGNED_BYTE/SHORT/
+/// UNSIGNED_SHORT (what glTF allows for rotations and morph weights). `what_values` names them in errors.
+std::vector<float> read_animation_values(const tinygltf::Model& model, int accessor_index, const std::string& where,
+                                         int components, bool normalized_integers, const char* what_values);
+
 /// Reads accessor `accessor_index` as VEC4 tangents, four floats per element (x, y, z, w; w = +-1 is the
 /// bitangent's handedness): FLOAT, or normalized BYTE/SHORT (KHR_mesh_quantization). Returned as stored.
 std::vector<float> read_tangents(const tinygltf::Model& model, int accessor_index, const std::string& where);

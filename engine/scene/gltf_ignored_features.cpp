@@ -12,9 +12,9 @@ std::string count_of(size_t n, const char* word) {
 }  // namespace
 
 void warn_about_ignored_core_features(const tinygltf::Model& model, const std::string& path,
-                                      std::vector<std::string>& warnings) {
+                                      std::vector<std::string>& warnings, bool animated) {
   auto warn = [&](const std::string& text) { warnings.push_back(path + ": " + text); };
-  if (!model.animations.empty()) {
+  if (!model.animations.empty() && !animated) {
     warn("has " + count_of(model.animations.size(), "animation") +
          ", which are not played; the nodes are rendered at their static transforms");
   }

@@ -1,10 +1,12 @@
 #include "scene/gltf_render_scene_loader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "scene/default_material.h"
+#include "scene/gltf_animation.h"
 #include "scene/gltf_camera_pose.h"
 #include "scene/gltf_ignored_features.h"
 #include "scene/gltf_lights.h"
@@ -62,13 +64,20 @@ void warn_about_missing_uv_sets(RenderScene& scene, const std::string& path) {
 
 RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options) {
   const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
-  const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path);
+  std::optional<std::vector<std::optional<gltf::Mat4d>>> pose;
+  if (options.animation_time) {
+    if (!std::isfinite(*options.animation_time)) throw SceneError(path + ": the animation time is not finite");
+    const std::vector<gltf::Animation> animations = gltf::read_animations(model, path);
+    const size_t chosen = gltf::find_animation(animations, options.animation.empty() ? "0" : options.animation, path);
+    pose = gltf::animated_local_transforms(model, animations[chosen], *options.animation_time);
+  }
+  const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path, pose ? &*pose : nullptr);
 
   RenderScene scene;
   scene.name = std::filesystem::path(path).stem().string();
   scene.source = path;
   warn_about_extensions(model, path, scene.warnings);
-  gltf::warn_about_ignored_core_features(model, path, scene.warnings);
+  gltf::warn_about_ignored_core_features(model, path, scene.warnings, options.animation_time.has_value());
 
   gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
                                 options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth

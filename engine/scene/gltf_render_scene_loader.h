@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "image/image_io.h"
@@ -50,6 +51,12 @@ struct RenderSceneOptions {
   bool smooth_missing_normals = false;
   /// The defaults are dacrt-render's (any image the readers take, no total budget).
   TextureLimits textures;
+  /// Pose the nodes as animation `animation` (an index or a name; empty: the first) has them at this time in
+  /// seconds (held before its first keyframe and after its last). Unset: the nodes' static transforms. Node
+  /// translation, rotation and scale channels move meshes, cameras and lights; skins and morph weights are
+  /// not applied yet (a warning says so).
+  std::optional<double> animation_time;
+  std::string animation;
 };
 
 RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options = {});

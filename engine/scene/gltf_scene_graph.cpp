@@ -1,6 +1,8 @@
 #include "scene/gltf_scene_graph.h"
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <sstream>
 #include <utility>
 
@@ -31,24 +33,19 @@ Mat4d local_transform(const tinygltf::Node& node, size_t index, const std::strin
       for (int c = 0; c < 4; ++c) local.m[r][c] = node.matrix[size_t(c) * 4 + size_t(r)];
     return local;
   }
-  // T * R * S, with R from the unit quaternion (x, y, z, w); normalised here, as writers round it.
-  double x = 0, y = 0, z = 0, w = 1;
   if (!node.rotation.empty()) {
-    x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
-    const double norm = std::sqrt(x * x + y * y + z * z + w * w);
-    if (!(norm > 1e-12)) throw SceneError(what + ": rotation is a zero quaternion");
-    x /= norm, y /= norm, z /= norm, w /= norm;
+    const double norm2 = node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
+                         node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3];
+    if (!(std::sqrt(norm2) > 1e-12)) throw SceneError(what + ": rotation is a zero quaternion");
   }
-  const double rotation[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
-                                 {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
-                                 {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
-  const double scale[3] = {node.scale.empty() ? 1.0 : node.scale[0], node.scale.empty() ? 1.0 : node.scale[1],
-                           node.scale.empty() ? 1.0 : node.scale[2]};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) local.m[r][c] = rotation[r][c] * scale[c];
-    local.m[r][3] = node.translation.empty() ? 0.0 : node.translation[size_t(r)];
-  }
-  return local;
+  const double t[3] = {node.translation.empty() ? 0.0 : node.translation[0],
+                       node.translation.empty() ? 0.0 : node.translation[1],
+                       node.translation.empty() ? 0.0 : node.translation[2]};
+  const double r[4] = {node.rotation.empty() ? 0.0 : node.rotation[0], node.rotation.empty() ? 0.0 : node.rotation[1],
+                       node.rotation.empty() ? 0.0 : node.rotation[2], node.rotation.empty() ? 1.0 : node.rotation[3]};
+  const double sc[3] = {node.scale.empty() ? 1.0 : node.scale[0], node.scale.empty() ? 1.0 : node.scale[1],
+                        node.scale.empty() ? 1.0 : node.scale[2]};
+  return trs_matrix(t, r, sc);
 }
 
 /// Checks that the nodes form a forest (glTF 2.0 specification, "Nodes and Hierarchy": each node has at most
@@ -123,7 +120,7 @@ int light_reference(const tinygltf::Value& value) {
 /// Iterative, so a deep hierarchy cannot overflow the stack; a node reached twice means the file's hierarchy is
 /// not a forest (a root that is also a child, or a cycle through a root) and is refused.
 void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, const std::string& source,
-                SceneInstances& out) {
+                const std::vector<std::optional<Mat4d>>* locals, SceneInstances& out) {
   std::vector<char> visited(model.nodes.size(), 0);
   std::vector<std::pair<size_t, Mat4d>> stack;
   for (auto root = roots.rbegin(); root != roots.rend(); ++root) stack.emplace_back(*root, Mat4d{});
@@ -136,7 +133,8 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
                        " is reached twice from the scene's roots: glTF nodes must form disjoint trees");
     }
     visited[index] = 1;
-    const Mat4d world = parent_world * local_transform(node, index, source);
+    const Mat4d world =
+        parent_world * (locals && (*locals)[index] ? *(*locals)[index] : local_transform(node, index, source));
     if (node.mesh >= 0) {
       if (static_cast<size_t>(node.mesh) >= model.meshes.size()) {
         std::ostringstream msg;
@@ -169,15 +167,37 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
 
 }  // namespace
 
+Mat4d trs_matrix(const double translation[3], const double rotation[4], const double scale[3]) {
+  // R from the unit quaternion (x, y, z, w), normalised here, as writers (and interpolation) round it.
+  double x = rotation[0], y = rotation[1], z = rotation[2], w = rotation[3];
+  const double norm = std::sqrt(x * x + y * y + z * z + w * w);
+  if (norm > 1e-12) x /= norm, y /= norm, z /= norm, w /= norm;
+  else x = y = z = 0, w = 1;
+  const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                          {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                          {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+  Mat4d local;
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 3; ++c) local.m[row][c] = r[row][c] * scale[c];
+    local.m[row][3] = translation[row];
+  }
+  return local;
+}
+
 std::string describe(const char* kind, size_t index, const std::string& name) {
   std::string s = std::string(kind) + " " + std::to_string(index);
   if (!name.empty()) s += " ('" + name + "')";
   return s;
 }
 
-SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source) {
+SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source,
+                                       const std::vector<std::optional<Mat4d>>* local_overrides) {
+  if (local_overrides && local_overrides->size() != model.nodes.size()) {
+    throw std::invalid_argument("collect_scene_instances: " + std::to_string(local_overrides->size()) +
+                                " local transforms for " + std::to_string(model.nodes.size()) + " nodes");
+  }
   SceneInstances instances;
-  walk_scene(model, scene_roots(model, node_parents(model, source), source), source, instances);
+  walk_scene(model, scene_roots(model, node_parents(model, source), source), source, local_overrides, instances);
   return instances;
 }
 

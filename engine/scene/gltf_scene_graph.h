@@ -4,6 +4,7 @@
 // cycle, malformed transforms) and names the file and node in each SceneError.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,13 @@ struct SceneInstances {
 /// Walks the scene to render: the default scene, else scene 0, else every parentless node when the file has no
 /// scenes. Depth-first, roots and children in file order (the order of every list in SceneInstances); a node's world matrix is its parents' times its own
 /// (matrix, or T * R * S with a unit quaternion; glTF 2.0 specification, "Transformations").
-SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source);
+/// `local_overrides` (one entry per node, or null): a node's entry, when set, replaces its own transform (an
+/// animation's pose at some time, gltf_animation.h).
+SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::string& source,
+                                       const std::vector<std::optional<Mat4d>>* local_overrides = nullptr);
+
+/// T * R * S (glTF 2.0 specification, "Transformations") from a translation, a quaternion (x, y, z, w;
+/// normalised here, the identity if zero) and a scale.
+Mat4d trs_matrix(const double translation[3], const double rotation[4], const double scale[3]);
 
 }  // namespace dacrt::gltf
