@@ -285,19 +285,18 @@ std::vector<Vec3f> read_positions(const tinygltf::Model& model, int accessor_ind
 
 namespace {
 
-/// NORMAL (VEC3) or TANGENT (VEC4), `components` floats per element: FLOAT in core glTF, or the normalized
-/// BYTE and SHORT of KHR_mesh_quantization. Returned as stored (not renormalised, non-finite values kept).
-std::vector<float> read_directions(const tinygltf::Model& model, int accessor_index, const std::string& where,
-                                   int components, const char* attribute) {
+/// `components` floats per element of an accessor whose component type `accepts` (else an error: `attribute`
+/// "components must be " `allowed`), decoded as stored (normalized integers scaled, nothing renormalised).
+template <typename Accepts>
+std::vector<float> read_float_elements(const tinygltf::Model& model, int accessor_index, const std::string& where,
+                                       int components, const char* attribute, Accepts accepts,
+                                       const std::string& allowed) {
   const std::string what = check_accessor(model, accessor_index, where);
   const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
   const int type = accessor.componentType;
-  const bool quantized = (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT) &&
-                         accessor.normalized;
-  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !quantized) {
-    fail(what, std::string(attribute) + " components must be FLOAT (or KHR_mesh_quantization's normalized BYTE or "
-                                        "SHORT), not " + (accessor.normalized ? "normalized " : "") +
-                   component_type_name(type));
+  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !accepts(type, accessor.normalized)) {
+    fail(what, std::string(attribute) + " components must be " + allowed + ", not " +
+                   (accessor.normalized ? "normalized " : "") + component_type_name(type));
   }
   const AccessorLayout layout = vector_layout(model, accessor, components, attribute, what);
   const auto n = size_t(components);
@@ -308,27 +307,28 @@ std::vector<float> read_directions(const tinygltf::Model& model, int accessor_in
   return values;
 }
 
+/// NORMAL (VEC3) or TANGENT (VEC4): FLOAT in core glTF, or the normalized BYTE and SHORT of
+/// KHR_mesh_quantization.
+std::vector<float> read_directions(const tinygltf::Model& model, int accessor_index, const std::string& where,
+                                   int components, const char* attribute) {
+  const auto quantized = [](int type, bool normalized) {
+    return normalized && (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT);
+  };
+  return read_float_elements(model, accessor_index, where, components, attribute, quantized,
+                             "FLOAT (or KHR_mesh_quantization's normalized BYTE or SHORT)");
+}
+
 }  // namespace
 
 std::vector<float> read_animation_values(const tinygltf::Model& model, int accessor_index, const std::string& where,
                                          int components, bool normalized_integers, const char* what_values) {
-  const std::string what = check_accessor(model, accessor_index, where);
-  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
-  const int type = accessor.componentType;
-  const bool integer = type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                       type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !(normalized_integers && integer && accessor.normalized)) {
-    fail(what, std::string(what_values) + " components must be FLOAT" +
-                   (normalized_integers ? " or a normalized 8- or 16-bit integer" : "") + ", not " +
-                   (accessor.normalized ? "normalized " : "") + component_type_name(type));
-  }
-  const AccessorLayout layout = vector_layout(model, accessor, components, what_values, what);
-  const auto n = size_t(components);
-  std::vector<float> values(n * accessor.count, 0.f);
-  decode_vectors(layout, accessor, components, [&](size_t i, const float* v) {
-    for (size_t c = 0; c < n; ++c) values[n * i + c] = v[c];
-  });
-  return values;
+  const auto integer = [normalized_integers](int type, bool normalized) {
+    return normalized_integers && normalized &&
+           (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+            type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  };
+  return read_float_elements(model, accessor_index, where, components, what_values, integer,
+                             normalized_integers ? "FLOAT or a normalized 8- or 16-bit integer" : "FLOAT");
 }
 
 std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {
