@@ -21,6 +21,8 @@ include(GoogleTest)
 gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine")
 # tests/cli runs the built program as a user would, and links its library for the in-process checks.
 target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli dacrt::command_line)
+# The skinning tests evaluate the glTF formula on the files themselves, through tinygltf's model.
+target_link_libraries(dacrt_tests PRIVATE TinyGLTF::TinyGLTF)
 add_dependencies(dacrt_tests dacrt-render dacrt-merge)
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"

@@ -9,6 +9,7 @@ add_library(dacrt_scene STATIC
   gltf_accessor_reader.cpp
   gltf_scene_graph.cpp
   gltf_animation.cpp
+  gltf_skins.cpp
   keyframe_interpolation.cpp
   gltf_mesh_instancer.cpp
   gltf_camera_pose.cpp

@@ -235,14 +235,15 @@ float decode_component(const unsigned char* p, int component_type, bool normaliz
   }
 }
 
-/// The checked layout of an accessor of `components`-vectors (SCALAR, VEC2, VEC3 or VEC4) whose component type the caller
+/// The checked layout of an accessor of `components`-vectors (SCALAR, VEC2, VEC3, VEC4; 16: MAT4 FLOAT) whose component type the caller
 /// has checked. Called before anything is allocated for the elements, so a huge count fails here first.
 AccessorLayout vector_layout(const tinygltf::Model& model, const tinygltf::Accessor& accessor, int components,
                              const char* attribute, const std::string& what) {
   const int expected_type = components == 1   ? TINYGLTF_TYPE_SCALAR
                             : components == 2 ? TINYGLTF_TYPE_VEC2
                             : components == 3 ? TINYGLTF_TYPE_VEC3
-                                              : TINYGLTF_TYPE_VEC4;
+                            : components == 4 ? TINYGLTF_TYPE_VEC4
+                                              : TINYGLTF_TYPE_MAT4;
   if (accessor.type != expected_type) {
     fail(what, std::string(attribute) + " must be " + type_name(expected_type) + ", not " + type_name(accessor.type));
   }
@@ -256,7 +257,7 @@ void decode_vectors(const AccessorLayout& layout, const tinygltf::Accessor& acce
   const size_t size = component_size(type);
   const bool normalized = accessor.normalized;
   for_each_element(layout, [&](size_t i, const unsigned char* p) {
-    float v[4] = {0.f, 0.f, 0.f, 0.f};
+    float v[16] = {};
     for (int c = 0; c < components; ++c) v[c] = decode_component(p + size_t(c) * size, type, normalized);
     store(i, v);
   });
@@ -329,6 +330,30 @@ std::vector<float> read_animation_values(const tinygltf::Model& model, int acces
   };
   return read_float_elements(model, accessor_index, where, components, what_values, integer,
                              normalized_integers ? "FLOAT or a normalized 8- or 16-bit integer" : "FLOAT");
+}
+
+std::vector<uint32_t> read_joints(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  check_accessor(model, accessor_index, where);
+  const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(accessor_index)];
+  if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || accessor.normalized) {
+    fail(check_accessor(model, accessor_index, where),
+         std::string("JOINTS components must be UNSIGNED_BYTE or UNSIGNED_SHORT, not ") +
+             (accessor.normalized ? "normalized " : "") + component_type_name(accessor.componentType));
+  }
+  const auto unsigned_integer = [](int type, bool normalized) {
+    return !normalized && (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  };
+  const std::vector<float> values =
+      read_float_elements(model, accessor_index, where, 4, "JOINTS", unsigned_integer, "UNSIGNED_BYTE or UNSIGNED_SHORT");
+  return std::vector<uint32_t>(values.begin(), values.end());  // integers below 2^16: exact in float
+}
+
+std::vector<float> read_weights(const tinygltf::Model& model, int accessor_index, const std::string& where) {
+  const auto normalized_unsigned = [](int type, bool normalized) {
+    return normalized && (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  };
+  return read_float_elements(model, accessor_index, where, 4, "WEIGHTS", normalized_unsigned,
+                             "FLOAT or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
 }
 
 std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index, const std::string& where) {

@@ -31,6 +31,13 @@ std::vector<Vec3f> read_normals(const tinygltf::Model& model, int accessor_index
 std::vector<float> read_animation_values(const tinygltf::Model& model, int accessor_index, const std::string& where,
                                          int components, bool normalized_integers, const char* what_values);
 
+/// Reads JOINTS_n: VEC4 UNSIGNED_BYTE or UNSIGNED_SHORT joint indices, 4 per vertex (range checks against the
+/// skin are the caller's).
+std::vector<uint32_t> read_joints(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
+/// Reads WEIGHTS_n: VEC4 FLOAT or normalized UNSIGNED_BYTE / UNSIGNED_SHORT, 4 per vertex, as stored.
+std::vector<float> read_weights(const tinygltf::Model& model, int accessor_index, const std::string& where);
+
 /// Reads accessor `accessor_index` as VEC4 tangents, four floats per element (x, y, z, w; w = +-1 is the
 /// bitangent's handedness): FLOAT, or normalized BYTE/SHORT (KHR_mesh_quantization). Returned as stored.
 std::vector<float> read_tangents(const tinygltf::Model& model, int accessor_index, const std::string& where);

@@ -8,6 +8,7 @@
 
 #include "scene/gltf_camera_pose.h"
 #include "scene/gltf_mesh_instancer.h"
+#include "scene/gltf_skins.h"
 #include "scene/gltf_model_file.h"
 #include "scene/gltf_scene_graph.h"
 
@@ -27,7 +28,7 @@ LoadedScene load_gltf_geometry(const std::string& path, int camera_index) {
                                 " has " + std::to_string(cameras.size()) + " perspective camera node(s)");
   }
   gltf::MeshInstancer geometry(model, path);
-  for (const gltf::MeshInstance& instance : instances.meshes) geometry.add_instance(instance.mesh, instance.world);
+  gltf::add_mesh_instances(model, path, instances, geometry);
 
   LoadedScene scene;
   scene.name = std::filesystem::path(path).stem().string();

@@ -18,10 +18,6 @@ void warn_about_ignored_core_features(const tinygltf::Model& model, const std::s
     warn("has " + count_of(model.animations.size(), "animation") +
          ", which are not played; the nodes are rendered at their static transforms");
   }
-  if (!model.skins.empty()) {
-    warn("has " + count_of(model.skins.size(), "skin") + ", which are not applied; skinned meshes are rendered "
-                                                          "in their bind pose");
-  }
   size_t morphed = 0, extra_colors = 0;
   for (const tinygltf::Mesh& mesh : model.meshes) {
     for (const tinygltf::Primitive& primitive : mesh.primitives) {

@@ -1,6 +1,8 @@
 #include "scene/gltf_mesh_instancer.h"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -23,6 +25,9 @@ MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& so
       for (const auto& [name, accessor] : primitive.attributes) {
         if (name == "COLOR_0") has_colors_ = true;
         if (name == "TANGENT") has_tangents_ = true;
+        if (!model.skins.empty() && name.rfind("JOINTS_", 0) == 0 && name.size() == 8 && std::isdigit(name[7])) {
+          skin_sets_ = std::max(skin_sets_, size_t(name[7] - '0') + 1);
+        }
         if (name.rfind("TEXCOORD_", 0) != 0) continue;
         const std::string digits = name.substr(9);
         if (digits.empty() || digits.size() > 2 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -32,7 +37,7 @@ MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& so
   }
 }
 
-void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world) {
+void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices) {
   const LocalMesh& local = local_mesh(mesh_index);
   if (local.indices.empty()) return;
   if (mesh_.triangle_count() + local.indices.size() / 3 > kMaxTriangles) {
@@ -40,36 +45,111 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world) {
     msg << source_ << ": more than " << kMaxTriangles << " triangles after instancing meshes in nodes";
     throw SceneError(msg.str());
   }
+  // A skinned mesh is placed by its joints alone: the specification ignores the skinned node's own transform.
+  std::optional<std::vector<Mat4d>> skinned;
+  if (joint_matrices && !local.weights.empty()) skinned = vertex_skin_matrices(local, *joint_matrices, mesh_index);
   std::vector<Vec3f> positions;
   positions.reserve(local.positions.size());
-  for (const Vec3f& p : local.positions) positions.push_back(world.point(p));
+  for (size_t v = 0; v < local.positions.size(); ++v) {
+    positions.push_back((skinned ? (*skinned)[v] : world).point(local.positions[v]));
+  }
   // A mirroring node transform reverses the winding (glTF 2.0 specification, "Transformations"); swap two
-  // corners back so that front faces stay counter-clockwise in world space.
+  // corners back so that front faces stay counter-clockwise in world space. (Skins are left as they are: their
+  // matrices mirror per vertex, which no exporter does.)
   std::vector<uint32_t> indices = local.indices;
-  if (world.determinant3() < 0.0) {
+  if (!skinned && world.determinant3() < 0.0) {
     for (size_t i = 0; i < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
   }
-  if (attributes_ == Attributes::shading) add_shading(local, world, positions, indices);
+  if (attributes_ == Attributes::shading) add_shading(local, world, skinned ? &*skinned : nullptr, positions, indices);
   const auto base = static_cast<uint32_t>(mesh_.positions.size());
   mesh_.positions.insert(mesh_.positions.end(), positions.begin(), positions.end());
   mesh_.indices.reserve(mesh_.indices.size() + indices.size());
   for (uint32_t index : indices) mesh_.indices.push_back(base + index);
 }
 
-void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Vec3f>& world_positions,
-                                const std::vector<uint32_t>& world_indices) {
-  // Normals transform by the inverse transpose of the linear part, M^-T = C / det(M) with C the cofactor
-  // matrix; C * sign(det) has the same direction and stays defined for a singular M (a node that flattens its
-  // mesh onto a plane still gives that plane's normal).
-  const auto& m = world.m;
-  double cofactor[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      cofactor[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
+std::vector<Mat4d> MeshInstancer::vertex_skin_matrices(const LocalMesh& local, const std::vector<Mat4d>& joints,
+                                                       size_t mesh_index) {
+  const size_t influences = local.weights.size() / local.positions.size();
+  std::vector<Mat4d> out(local.positions.size());
+  size_t off = 0;      // vertices whose weights' sum is more than 1% from one
+  double worst = 1.0;  // the sum farthest from one
+  for (size_t v = 0; v < local.positions.size(); ++v) {
+    const uint32_t* j = &local.joints[influences * v];
+    const float* w = &local.weights[influences * v];
+    double sum = 0;
+    for (size_t i = 0; i < influences; ++i) sum += w[i];
+    // glTF 2.0 "Skinned Mesh Attributes": the weights of a vertex sum to one. Quantized weights only nearly do,
+    // and some published models (Khronos' CesiumMan: sums down to 0.69) not at all: every sum is renormalised,
+    // with a warning when one is off by more than 1%. A vertex bound to no joint at all is refused.
+    if (!(sum > 0.0) || !std::isfinite(sum)) {
+      std::ostringstream msg;
+      msg << source_ << ": " << describe("mesh", mesh_index, model_.meshes[mesh_index].name) << ": vertex " << v
+          << "'s WEIGHTS sum to " << sum << ", not 1 (it is bound to no joint)";
+      throw SceneError(msg.str());
     }
-  const double sign = world.determinant3() < 0.0 ? -1.0 : 1.0;
+    if (std::fabs(sum - 1.0) > 0.01) {
+      ++off;
+      if (std::fabs(sum - 1.0) > std::fabs(worst - 1.0)) worst = sum;
+    }
+    Mat4d& m = out[v];
+    for (auto& row : m.m) std::fill(std::begin(row), std::end(row), 0.0);
+    for (size_t i = 0; i < influences; ++i) {
+      if (w[i] == 0.f) continue;  // an unused slot may name any joint
+      if (j[i] >= joints.size()) {
+        std::ostringstream msg;
+        msg << source_ << ": " << describe("mesh", mesh_index, model_.meshes[mesh_index].name) << ": a vertex names joint "
+            << j[i] << " of a skin with " << joints.size() << " joints";
+        throw SceneError(msg.str());
+      }
+      const double weight = w[i] / sum;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m.m[r][c] += weight * joints[j[i]].m[r][c];
+    }
+  }
+  if (off > 0) {
+    std::ostringstream msg;
+    msg << source_ << ": " << describe("mesh", mesh_index, model_.meshes[mesh_index].name) << ": the WEIGHTS of " << off
+        << " vertices do not sum to 1 (one sums to " << worst << "); they are renormalised";
+    shading_.warnings.push_back(msg.str());
+  }
+  return out;
+}
 
+namespace {
+
+/// How a normal transforms under M: by the inverse transpose of its linear part, M^-T = C / det(M) with C the
+/// cofactor matrix; C * sign(det) has the same direction and stays defined for a singular M (a node that
+/// flattens its mesh onto a plane still gives that plane's normal).
+struct NormalTransform {
+  double cofactor[3][3];
+  double sign;
+  explicit NormalTransform(const Mat4d& world) {
+    const auto& m = world.m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+        cofactor[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
+      }
+    sign = world.determinant3() < 0.0 ? -1.0 : 1.0;
+  }
+  /// The unit transformed normal, or false when it vanishes.
+  bool apply(const Vec3f& n, Vec3f& out) const {
+    double t[3];
+    for (int i = 0; i < 3; ++i) t[i] = sign * (cofactor[i][0] * n.x + cofactor[i][1] * n.y + cofactor[i][2] * n.z);
+    const double scale = std::fmax(std::fabs(t[0]), std::fmax(std::fabs(t[1]), std::fabs(t[2])));
+    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+    for (double& c : t) c /= scale;
+    const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    out = {float(t[0] / len), float(t[1] / len), float(t[2] / len)};
+    return true;
+  }
+};
+
+}  // namespace
+
+void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned,
+                                const std::vector<Vec3f>& world_positions, const std::vector<uint32_t>& world_indices) {
+  const NormalTransform node_transform(world);
   const size_t count = local.positions.size();
   std::vector<Vec3f> normals(count);
   std::vector<size_t> computed;  // vertices without a usable normal from the file
@@ -79,17 +159,10 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
       computed.push_back(v);
       continue;
     }
-    const Vec3f& n = local.normals[v];
-    double t[3];
-    for (int i = 0; i < 3; ++i) t[i] = sign * (cofactor[i][0] * n.x + cofactor[i][1] * n.y + cofactor[i][2] * n.z);
-    const double scale = std::fmax(std::fabs(t[0]), std::fmax(std::fabs(t[1]), std::fabs(t[2])));
-    if (!(scale > 0.0) || !std::isfinite(scale)) {
-      computed.push_back(v);
-      continue;
-    }
-    for (double& c : t) c /= scale;
-    const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    normals[v] = {float(t[0] / len), float(t[1] / len), float(t[2] / len)};
+    // Skinned normals by the inverse transpose of the vertex's blended joint matrix.
+    const bool usable = skinned ? NormalTransform((*skinned)[v]).apply(local.normals[v], normals[v])
+                                : node_transform.apply(local.normals[v], normals[v]);
+    if (!usable) computed.push_back(v);
   }
   if (!computed.empty()) {
     // Computed from the world-space triangles, so that a non-uniform scale weights the faces by their real
@@ -105,19 +178,21 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
     shading_.extra_uvs[k].insert(shading_.extra_uvs[k].end(), local.extra_uvs[k].begin(), local.extra_uvs[k].end());
   }
   shading_.colors.insert(shading_.colors.end(), local.colors.begin(), local.colors.end());
-  add_tangents(local, world);
+  add_tangents(local, world, skinned);
   shading_.triangle_material.insert(shading_.triangle_material.end(), local.triangle_material.begin(),
                                     local.triangle_material.end());
 }
 
-void MeshInstancer::add_tangents(const LocalMesh& local, const Mat4d& world) {
+void MeshInstancer::add_tangents(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned) {
   if (!has_tangents_) return;
   // Tangents are directions in the surface: they transform by the linear part itself (glTF 2.0,
-  // "Transformations"). A mirroring matrix flips the frame's handedness, which w carries: cross(M n, M t) =
-  // det(M) M^-T cross(n, t), so the bitangent cross(n, t) w keeps its world direction with w sign(det).
-  const auto& m = world.m;
-  const float sign = world.determinant3() < 0.0 ? -1.f : 1.f;
+  // "Transformations"; skinned ones by the vertex's blended joint matrix). A mirroring matrix flips the frame's
+  // handedness, which w carries: cross(M n, M t) = det(M) M^-T cross(n, t), so the bitangent cross(n, t) w
+  // keeps its world direction with w sign(det).
+  const float node_sign = world.determinant3() < 0.0 ? -1.f : 1.f;
   for (size_t v = 0; v < local.positions.size(); ++v) {
+    const auto& m = (skinned ? (*skinned)[v] : world).m;
+    const float sign = skinned ? ((*skinned)[v].determinant3() < 0.0 ? -1.f : 1.f) : node_sign;
     const float* t = &local.tangents[4 * v];
     double w[3];
     for (int i = 0; i < 3; ++i) w[i] = m[i][0] * t[0] + m[i][1] * t[1] + m[i][2] * t[2];
@@ -168,6 +243,8 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
       for (size_t k = 0; k < per_vertex; ++k) kept.push_back(values[per_vertex * old + k]);
     values = std::move(kept);
   };
+  // Joints and weights come in sets of four per vertex, as many sets as the file has (JOINTS_0, JOINTS_1...).
+  const size_t influences = local.positions.empty() ? 0 : local.weights.size() / local.positions.size();
   gather(local.positions, 1);
   gather(local.normals, 1);
   gather(local.has_normal, 1);
@@ -175,6 +252,10 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
   for (std::vector<float>& set : local.extra_uvs) gather(set, 2);
   gather(local.colors, 4);
   gather(local.tangents, 4);
+  if (influences > 0) {
+    gather(local.joints, influences);
+    gather(local.weights, influences);
+  }
 }
 
 void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
@@ -198,12 +279,16 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
         << " materials)";
     throw SceneError(msg.str());
   }
-  VertexKey key{position->second, -1, -1, -1, -1, {}};
+  VertexKey key{position->second, -1, -1, -1, -1, {}, {}};
+  auto accessor_of = [&](const std::string& name) {
+    const auto found = primitive.attributes.find(name);
+    return found == primitive.attributes.end() ? -1 : found->second;
+  };
+  for (size_t k = 0; k < skin_sets_; ++k) {
+    key.skinning.push_back(accessor_of("JOINTS_" + std::to_string(k)));
+    key.skinning.push_back(accessor_of("WEIGHTS_" + std::to_string(k)));
+  }
   if (shading) {
-    auto accessor_of = [&](const std::string& name) {
-      const auto found = primitive.attributes.find(name);
-      return found == primitive.attributes.end() ? -1 : found->second;
-    };
     key.normal = accessor_of("NORMAL");
     key.tangent = accessor_of("TANGENT");
     key.color = accessor_of("COLOR_0");
@@ -218,6 +303,7 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
     }
     range->second = {static_cast<uint32_t>(local.positions.size()), positions.size()};
     local.positions.insert(local.positions.end(), positions.begin(), positions.end());
+    if (skin_sets_ > 0) read_skinning_attributes(local, primitive, positions.size(), what);
     if (shading) read_shading_attributes(local, primitive, positions.size(), what);
   }
   const VertexRange vertices = range->second;
@@ -269,6 +355,40 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
       a = indices[i + 1], b = indices[i + 2], c = indices[0];
     }
     if (a != b && b != c && a != c) emit(a, b, c);
+  }
+}
+
+void MeshInstancer::read_skinning_attributes(LocalMesh& local, const tinygltf::Primitive& primitive,
+                                             size_t vertex_count, const std::string& what) {
+  // Vertices of primitives without a set get zero weights there (and a vertex with no weights at all is
+  // refused when it is skinned: its weights do not sum to one).
+  const size_t base = local.joints.size();
+  local.joints.resize(base + 4 * skin_sets_ * vertex_count, 0);
+  local.weights.resize(base + 4 * skin_sets_ * vertex_count, 0.f);
+  for (size_t k = 0; k < skin_sets_; ++k) {
+    const auto joints = primitive.attributes.find("JOINTS_" + std::to_string(k));
+    const auto weights = primitive.attributes.find("WEIGHTS_" + std::to_string(k));
+    if ((joints == primitive.attributes.end()) != (weights == primitive.attributes.end())) {
+      throw SceneError(what + ": JOINTS_" + std::to_string(k) + " and WEIGHTS_" + std::to_string(k) +
+                       " must come together");
+    }
+    if (joints == primitive.attributes.end()) continue;
+    const std::vector<uint32_t> j = read_joints(model_, joints->second, what + ", JOINTS_" + std::to_string(k));
+    const std::vector<float> w = read_weights(model_, weights->second, what + ", WEIGHTS_" + std::to_string(k));
+    if (j.size() != 4 * vertex_count || w.size() != 4 * vertex_count) {
+      throw SceneError(what + ": JOINTS_" + std::to_string(k) + " / WEIGHTS_" + std::to_string(k) + " have " +
+                       std::to_string(j.size() / 4) + " / " + std::to_string(w.size() / 4) +
+                       " elements but POSITION has " + std::to_string(vertex_count));
+    }
+    for (size_t v = 0; v < vertex_count; ++v)
+      for (size_t c = 0; c < 4; ++c) {
+        if (!std::isfinite(w[4 * v + c]) || w[4 * v + c] < 0.f) {
+          throw SceneError(what + ": WEIGHTS_" + std::to_string(k) + " of vertex " + std::to_string(v) +
+                           " is negative or not finite");
+        }
+        local.joints[base + 4 * skin_sets_ * v + 4 * k + c] = j[4 * v + c];
+        local.weights[base + 4 * skin_sets_ * v + 4 * k + c] = w[4 * v + c];
+      }
   }
 }
 

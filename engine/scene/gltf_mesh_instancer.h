@@ -49,9 +49,12 @@ class MeshInstancer {
   MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes = Attributes::positions,
                 MissingNormals missing_normals = MissingNormals::flat);
 
-  /// Appends mesh `mesh_index` (in range) transformed by `world`. Throws SceneError for bad primitive data or
-  /// when the total would pass kMaxTriangles.
-  void add_instance(size_t mesh_index, const Mat4d& world);
+  /// Appends mesh `mesh_index` (in range) transformed by `world`, or, with `joint_matrices` (a skin's, see
+  /// gltf_skins.h) and a mesh with JOINTS_n/WEIGHTS_n, skinned: each vertex by the weighted sum of its joints'
+  /// matrices (glTF 2.0 "Skins"; `world` is then ignored; weights renormalised, with a warning when a sum is
+  /// off by more than 1%), normals by its inverse transpose. Throws SceneError for bad primitive data, a vertex
+  /// whose weights sum to zero, joints outside the skin, or when the total would pass kMaxTriangles.
+  void add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices = nullptr);
   TriangleMesh take() { return std::move(mesh_); }
   Shading take_shading() { return std::move(shading_); }
 
@@ -77,6 +80,9 @@ class MeshInstancer {
     std::vector<std::vector<float>> extra_uvs;  ///< TEXCOORD_1.., 2 per vertex each
     std::vector<float> colors;       ///< COLOR_0, 4 per vertex (when the file has any)
     std::vector<float> tangents;     ///< TANGENT as stored, 4 per vertex (when the file has any; 0 where absent)
+    // With skins, for geometry and shading alike: 4 x skin_sets_ per vertex (JOINTS_0..., 0 where absent).
+    std::vector<uint32_t> joints;
+    std::vector<float> weights;
     std::vector<int> triangle_material;
   };
   /// Primitives share vertices only when they read the same accessors and use the same material (positions
@@ -84,6 +90,7 @@ class MeshInstancer {
   struct VertexKey {
     int position, normal, tangent, color, material;
     std::vector<int> texcoords;  ///< TEXCOORD_0.. accessors (-1: absent)
+    std::vector<int> skinning;   ///< JOINTS_k, WEIGHTS_k accessors in pairs (-1: absent)
     bool operator==(const VertexKey&) const = default;
   };
   struct VertexKeyHash {
@@ -91,6 +98,7 @@ class MeshInstancer {
       size_t h = std::hash<int>()(k.position);
       for (int v : {k.normal, k.tangent, k.color, k.material}) h = h * 1000003u ^ std::hash<int>()(v);
       for (int v : k.texcoords) h = h * 1000003u ^ std::hash<int>()(v);
+      for (int v : k.skinning) h = h * 1000003u ^ std::hash<int>()(v);
       return h;
     }
   };
@@ -107,9 +115,13 @@ class MeshInstancer {
                      const std::string& what);
   void read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
                                const std::string& what);
-  void add_tangents(const LocalMesh& local, const Mat4d& world);
-  void add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Vec3f>& world_positions,
-                   const std::vector<uint32_t>& world_indices);
+  void read_skinning_attributes(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
+                                const std::string& what);
+  std::vector<Mat4d> vertex_skin_matrices(const LocalMesh& local, const std::vector<Mat4d>& joints,
+                                          size_t mesh_index);
+  void add_tangents(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned);
+  void add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned,
+                   const std::vector<Vec3f>& world_positions, const std::vector<uint32_t>& world_indices);
 
   const tinygltf::Model& model_;
   const std::string& source_;
@@ -118,6 +130,7 @@ class MeshInstancer {
   size_t uv_sets_ = 1;       ///< TEXCOORD_0 .. TEXCOORD_(uv_sets_ - 1): the highest index any primitive has
   bool has_colors_ = false;    ///< some primitive has COLOR_0
   bool has_tangents_ = false;  ///< some primitive has TANGENT
+  size_t skin_sets_ = 0;       ///< JOINTS_0 .. JOINTS_(skin_sets_ - 1) read, when the file has skins
   std::vector<std::optional<LocalMesh>> cache_;
   TriangleMesh mesh_;
   Shading shading_;

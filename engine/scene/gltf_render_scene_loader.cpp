@@ -14,6 +14,7 @@
 #include "scene/gltf_mesh_instancer.h"
 #include "scene/gltf_model_file.h"
 #include "scene/gltf_scene_graph.h"
+#include "scene/gltf_skins.h"
 #include "scene/gltf_textures.h"
 
 namespace dacrt {
@@ -82,7 +83,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
                                 options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
                                                                : gltf::MeshInstancer::MissingNormals::flat);
-  for (const gltf::MeshInstance& instance : instances.meshes) instancer.add_instance(instance.mesh, instance.world);
+  gltf::add_mesh_instances(model, path, instances, instancer);
   scene.mesh = instancer.take();
   gltf::check_scene_mesh(scene.mesh, path);
   gltf::MeshInstancer::Shading shading = instancer.take_shading();

@@ -135,6 +135,7 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
     visited[index] = 1;
     const Mat4d world =
         parent_world * (locals && (*locals)[index] ? *(*locals)[index] : local_transform(node, index, source));
+    out.node_world[index] = world;
     if (node.mesh >= 0) {
       if (static_cast<size_t>(node.mesh) >= model.meshes.size()) {
         std::ostringstream msg;
@@ -142,7 +143,12 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
             << ", out of range (the file has " << model.meshes.size() << " meshes)";
         throw SceneError(msg.str());
       }
-      out.meshes.push_back({size_t(node.mesh), world});
+      if (node.skin >= 0 && size_t(node.skin) >= model.skins.size()) {
+        throw SceneError(source + ": " + describe("node", index, node.name) + " uses skin " +
+                         std::to_string(node.skin) + ", out of range (the file has " +
+                         std::to_string(model.skins.size()) + " skins)");
+      }
+      out.meshes.push_back({size_t(node.mesh), world, node.skin});
     }
     if (node.camera >= 0) {
       if (static_cast<size_t>(node.camera) >= model.cameras.size()) {
@@ -197,7 +203,43 @@ SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::
                                 " local transforms for " + std::to_string(model.nodes.size()) + " nodes");
   }
   SceneInstances instances;
-  walk_scene(model, scene_roots(model, node_parents(model, source), source), source, local_overrides, instances);
+  instances.node_world.resize(model.nodes.size());
+  const std::vector<long> parents = node_parents(model, source);
+  walk_scene(model, scene_roots(model, parents, source), source, local_overrides, instances);
+  // Nodes outside the scene's trees (a skin's joints may be): their world matrix through their own parents.
+  const auto local = [&](size_t n) {
+    return local_overrides && (*local_overrides)[n] ? *(*local_overrides)[n] : local_transform(model.nodes[n], n, source);
+  };
+  std::vector<char> reached(model.nodes.size(), 0);
+  {
+    // Which nodes the walk set: those reachable from the roots.
+    std::vector<size_t> stack = scene_roots(model, parents, source);
+    while (!stack.empty()) {
+      const size_t n = stack.back();
+      stack.pop_back();
+      if (reached[n]) continue;
+      reached[n] = 1;
+      for (int child : model.nodes[n].children) stack.push_back(size_t(child));
+    }
+  }
+  for (size_t n = 0; n < model.nodes.size(); ++n) {
+    if (reached[n]) continue;
+    std::vector<size_t> chain;  // n, its parent, ... up to a root or a node already known
+    for (long at = long(n); at >= 0 && !reached[size_t(at)]; at = parents[size_t(at)]) {
+      if (chain.size() > model.nodes.size()) {
+        throw SceneError(source + ": " + describe("node", n, model.nodes[n].name) +
+                         " is in a cycle of parents: glTF nodes must form trees");
+      }
+      chain.push_back(size_t(at));
+    }
+    const long top = parents[chain.back()];
+    Mat4d world = top >= 0 ? instances.node_world[size_t(top)] : Mat4d{};
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      world = world * local(*it);
+      instances.node_world[*it] = world;
+      reached[*it] = 1;
+    }
+  }
   return instances;
 }
 

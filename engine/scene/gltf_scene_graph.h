@@ -54,6 +54,7 @@ std::string describe(const char* kind, size_t index, const std::string& name);
 struct MeshInstance {
   size_t mesh;  ///< index into model.meshes, checked
   Mat4d world;
+  int skin = -1;  ///< the node's skin (index into model.skins, checked), -1 for none
 };
 
 struct CameraNode {
@@ -73,6 +74,9 @@ struct SceneInstances {
   std::vector<MeshInstance> meshes;
   std::vector<CameraNode> cameras;
   std::vector<LightNode> lights;
+  /// Every node's world matrix, by node index, for skins' joints (identity for nodes outside the scene's
+  /// trees: their parents are unknown to it, so only their own transform applies).
+  std::vector<Mat4d> node_world;
 };
 
 /// Walks the scene to render: the default scene, else scene 0, else every parentless node when the file has no
