@@ -174,4 +174,15 @@ std::vector<std::optional<Mat4d>> animated_local_transforms(const tinygltf::Mode
   return locals;
 }
 
+std::vector<std::optional<std::vector<float>>> animated_morph_weights(const tinygltf::Model& model,
+                                                                      const Animation& animation, double t) {
+  std::vector<std::optional<std::vector<float>>> weights(model.nodes.size());
+  for (const AnimationChannel& channel : animation.channels) {
+    if (channel.property != AnimatedProperty::weights) continue;
+    std::vector<float>& w = weights[channel.node].emplace(channel.track.components);
+    sample_track(channel.track, t, w.data());
+  }
+  return weights;
+}
+
 }  // namespace dacrt::gltf

@@ -45,4 +45,9 @@ size_t find_animation(const std::vector<Animation>& animations, const std::strin
 std::vector<std::optional<Mat4d>> animated_local_transforms(const tinygltf::Model& model, const Animation& animation,
                                                             double t);
 
+/// The morph weights the animation gives its nodes at time t (one per target of the node's mesh); nullopt for
+/// nodes whose weights it does not animate.
+std::vector<std::optional<std::vector<float>>> animated_morph_weights(const tinygltf::Model& model,
+                                                                      const Animation& animation, double t);
+
 }  // namespace dacrt::gltf

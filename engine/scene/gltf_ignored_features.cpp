@@ -18,19 +18,15 @@ void warn_about_ignored_core_features(const tinygltf::Model& model, const std::s
     warn("has " + count_of(model.animations.size(), "animation") +
          ", which are not played; the nodes are rendered at their static transforms");
   }
-  size_t morphed = 0, extra_colors = 0;
+  size_t extra_colors = 0;
   for (const tinygltf::Mesh& mesh : model.meshes) {
     for (const tinygltf::Primitive& primitive : mesh.primitives) {
-      morphed += !primitive.targets.empty();
       for (const auto& [name, accessor] : primitive.attributes) {
         extra_colors += name.rfind("COLOR_", 0) == 0 && name != "COLOR_0";
       }
     }
   }
-  if (morphed > 0) {
-    warn(count_of(morphed, "primitive") + " with morph targets: the base meshes are rendered, without the "
-                                          "targets' weights");
-  }
+
   if (extra_colors > 0) {
     warn(count_of(extra_colors, "attribute") + " COLOR_1 or above: only COLOR_0 multiplies the base colour");
   }

@@ -10,8 +10,8 @@
 
 namespace dacrt::gltf {
 
-/// Animations (unless `animated`: the loader poses the nodes at a time) and morph targets (the static node
-/// transforms and base meshes are rendered), orthographic
+/// Animations (unless `animated`: the loader poses the nodes at a time; the static transforms are rendered),
+/// orthographic
 /// cameras (skipped), and COLOR_n beyond COLOR_0 (only COLOR_0 multiplies the base colour).
 void warn_about_ignored_core_features(const tinygltf::Model& model, const std::string& path,
                                       std::vector<std::string>& warnings, bool animated = false);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -37,7 +38,8 @@ MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& so
   }
 }
 
-void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices) {
+void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices,
+                                 const std::vector<float>* morph_weights) {
   const LocalMesh& local = local_mesh(mesh_index);
   if (local.indices.empty()) return;
   if (mesh_.triangle_count() + local.indices.size() / 3 > kMaxTriangles) {
@@ -48,10 +50,33 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
   // A skinned mesh is placed by its joints alone: the specification ignores the skinned node's own transform.
   std::optional<std::vector<Mat4d>> skinned;
   if (joint_matrices && !local.weights.empty()) skinned = vertex_skin_matrices(local, *joint_matrices, mesh_index);
+  // Morph targets first, in the mesh's space (then skinning or the node's transform applies to the result).
+  std::vector<Vec3f> morphed_positions = local.positions, morphed_normals = local.normals;
+  const size_t targets = local.target_positions.size();
+  if (targets > 0) {
+    std::vector<float> weights(targets, 0.f);
+    const std::vector<double>& defaults = model_.meshes[mesh_index].weights;
+    for (size_t k = 0; k < targets && k < defaults.size(); ++k) weights[k] = float(defaults[k]);
+    if (morph_weights) {
+      if (morph_weights->size() != targets) {
+        throw SceneError(source_ + ": " + describe("mesh", mesh_index, model_.meshes[mesh_index].name) + " has " +
+                         std::to_string(targets) + " morph targets but is given " +
+                         std::to_string(morph_weights->size()) + " weights");
+      }
+      weights = *morph_weights;
+    }
+    for (size_t k = 0; k < targets; ++k) {
+      if (weights[k] == 0.f) continue;
+      for (size_t v = 0; v < morphed_positions.size(); ++v) {
+        morphed_positions[v] = morphed_positions[v] + local.target_positions[k][v] * weights[k];
+        if (!local.target_normals[k].empty()) morphed_normals[v] = morphed_normals[v] + local.target_normals[k][v] * weights[k];
+      }
+    }
+  }
   std::vector<Vec3f> positions;
   positions.reserve(local.positions.size());
   for (size_t v = 0; v < local.positions.size(); ++v) {
-    positions.push_back((skinned ? (*skinned)[v] : world).point(local.positions[v]));
+    positions.push_back((skinned ? (*skinned)[v] : world).point(morphed_positions[v]));
   }
   // A mirroring node transform reverses the winding (glTF 2.0 specification, "Transformations"); swap two
   // corners back so that front faces stay counter-clockwise in world space. (Skins are left as they are: their
@@ -60,7 +85,9 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
   if (!skinned && world.determinant3() < 0.0) {
     for (size_t i = 0; i < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
   }
-  if (attributes_ == Attributes::shading) add_shading(local, world, skinned ? &*skinned : nullptr, positions, indices);
+  if (attributes_ == Attributes::shading) {
+    add_shading(local, morphed_normals, world, skinned ? &*skinned : nullptr, positions, indices);
+  }
   const auto base = static_cast<uint32_t>(mesh_.positions.size());
   mesh_.positions.insert(mesh_.positions.end(), positions.begin(), positions.end());
   mesh_.indices.reserve(mesh_.indices.size() + indices.size());
@@ -147,8 +174,9 @@ struct NormalTransform {
 
 }  // namespace
 
-void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned,
-                                const std::vector<Vec3f>& world_positions, const std::vector<uint32_t>& world_indices) {
+void MeshInstancer::add_shading(const LocalMesh& local, const std::vector<Vec3f>& local_normals, const Mat4d& world,
+                                const std::vector<Mat4d>* skinned, const std::vector<Vec3f>& world_positions,
+                                const std::vector<uint32_t>& world_indices) {
   const NormalTransform node_transform(world);
   const size_t count = local.positions.size();
   std::vector<Vec3f> normals(count);
@@ -160,8 +188,8 @@ void MeshInstancer::add_shading(const LocalMesh& local, const Mat4d& world, cons
       continue;
     }
     // Skinned normals by the inverse transpose of the vertex's blended joint matrix.
-    const bool usable = skinned ? NormalTransform((*skinned)[v]).apply(local.normals[v], normals[v])
-                                : node_transform.apply(local.normals[v], normals[v]);
+    const bool usable = skinned ? NormalTransform((*skinned)[v]).apply(local_normals[v], normals[v])
+                                : node_transform.apply(local_normals[v], normals[v]);
     if (!usable) computed.push_back(v);
   }
   if (!computed.empty()) {
@@ -213,7 +241,7 @@ const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
     VertexRanges ranges;
     const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-      add_primitive(local, ranges, mesh.primitives[p],
+      add_primitive(local, ranges, mesh.primitives[p], mesh_index,
                     source_ + ": " + describe("mesh", mesh_index, mesh.name) + " primitive " + std::to_string(p));
     }
     keep_used_vertices(local);
@@ -252,6 +280,8 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
   for (std::vector<float>& set : local.extra_uvs) gather(set, 2);
   gather(local.colors, 4);
   gather(local.tangents, 4);
+  for (std::vector<Vec3f>& t : local.target_positions) gather(t, 1);
+  for (std::vector<Vec3f>& t : local.target_normals) gather(t, 1);
   if (influences > 0) {
     gather(local.joints, influences);
     gather(local.weights, influences);
@@ -259,7 +289,7 @@ void MeshInstancer::keep_used_vertices(LocalMesh& local) {
 }
 
 void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
-                                  const std::string& what) {
+                                  size_t mesh_index, const std::string& what) {
   const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;  // absent mode means 4
   if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
       mode == TINYGLTF_MODE_LINE_STRIP) {
@@ -304,6 +334,7 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
     range->second = {static_cast<uint32_t>(local.positions.size()), positions.size()};
     local.positions.insert(local.positions.end(), positions.begin(), positions.end());
     if (skin_sets_ > 0) read_skinning_attributes(local, primitive, positions.size(), what);
+    read_morph_targets(local, primitive, positions.size(), mesh_index, what);
     if (shading) read_shading_attributes(local, primitive, positions.size(), what);
   }
   const VertexRange vertices = range->second;
@@ -355,6 +386,44 @@ void MeshInstancer::add_primitive(LocalMesh& local, VertexRanges& ranges, const 
       a = indices[i + 1], b = indices[i + 2], c = indices[0];
     }
     if (a != b && b != c && a != c) emit(a, b, c);
+  }
+}
+
+void MeshInstancer::read_morph_targets(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
+                                       size_t mesh_index, const std::string& what) {
+  // Every primitive of a mesh has the same number of targets (glTF 2.0 "Morph Targets"); a mesh whose first
+  // primitive has none has none.
+  const size_t targets = local.target_positions.size();
+  const size_t before = local.positions.size() - vertex_count;  // this primitive's vertices start here
+  if (before == 0 && targets == 0 && !primitive.targets.empty()) {
+    local.target_positions.resize(primitive.targets.size());
+    local.target_normals.resize(primitive.targets.size());
+  } else if (primitive.targets.size() != local.target_positions.size()) {
+    throw SceneError(what + ": " + std::to_string(primitive.targets.size()) + " morph targets, but the mesh's first " +
+                     "primitive has " + std::to_string(local.target_positions.size()) + " (" +
+                     describe("mesh", mesh_index, model_.meshes[mesh_index].name) + ")");
+  }
+  for (size_t k = 0; k < local.target_positions.size(); ++k) {
+    const std::map<std::string, int>& target = primitive.targets[k];
+    std::vector<Vec3f> positions(vertex_count), normals;
+    if (const auto found = target.find("POSITION"); found != target.end()) {
+      positions = read_positions(model_, found->second, what + ", target " + std::to_string(k) + " POSITION");
+    }
+    if (const auto found = target.find("NORMAL"); found != target.end() && attributes_ == Attributes::shading) {
+      normals = read_normals(model_, found->second, what + ", target " + std::to_string(k) + " NORMAL");
+    }
+    if (positions.size() != vertex_count || (!normals.empty() && normals.size() != vertex_count)) {
+      throw SceneError(what + ": morph target " + std::to_string(k) + " has " + std::to_string(positions.size()) +
+                       " elements but POSITION has " + std::to_string(vertex_count));
+    }
+    for (const Vec3f& d : positions) {
+      if (!is_finite(d)) throw SceneError(what + ": morph target " + std::to_string(k) + " has a non-finite displacement");
+    }
+    local.target_positions[k].insert(local.target_positions[k].end(), positions.begin(), positions.end());
+    if (attributes_ == Attributes::shading) {
+      normals.resize(vertex_count, Vec3f{});
+      local.target_normals[k].insert(local.target_normals[k].end(), normals.begin(), normals.end());
+    }
   }
 }
 

@@ -54,7 +54,10 @@ class MeshInstancer {
   /// matrices (glTF 2.0 "Skins"; `world` is then ignored; weights renormalised, with a warning when a sum is
   /// off by more than 1%), normals by its inverse transpose. Throws SceneError for bad primitive data, a vertex
   /// whose weights sum to zero, joints outside the skin, or when the total would pass kMaxTriangles.
-  void add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices = nullptr);
+  /// With `morph_weights` (one per morph target of the mesh), the targets' POSITION and NORMAL displacements
+  /// are added first, each times its weight (glTF 2.0 "Morph Targets"); null: the mesh's default weights.
+  void add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices = nullptr,
+                    const std::vector<float>* morph_weights = nullptr);
   TriangleMesh take() { return std::move(mesh_); }
   Shading take_shading() { return std::move(shading_); }
 
@@ -80,6 +83,8 @@ class MeshInstancer {
     std::vector<std::vector<float>> extra_uvs;  ///< TEXCOORD_1.., 2 per vertex each
     std::vector<float> colors;       ///< COLOR_0, 4 per vertex (when the file has any)
     std::vector<float> tangents;     ///< TANGENT as stored, 4 per vertex (when the file has any; 0 where absent)
+    // Morph targets: per target, a displacement per vertex (zero where a primitive's target lacks it).
+    std::vector<std::vector<Vec3f>> target_positions, target_normals;
     // With skins, for geometry and shading alike: 4 x skin_sets_ per vertex (JOINTS_0..., 0 where absent).
     std::vector<uint32_t> joints;
     std::vector<float> weights;
@@ -111,7 +116,7 @@ class MeshInstancer {
 
   const LocalMesh& local_mesh(size_t mesh_index);
   static void keep_used_vertices(LocalMesh& local);
-  void add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive,
+  void add_primitive(LocalMesh& local, VertexRanges& ranges, const tinygltf::Primitive& primitive, size_t mesh_index,
                      const std::string& what);
   void read_shading_attributes(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
                                const std::string& what);
@@ -120,8 +125,11 @@ class MeshInstancer {
   std::vector<Mat4d> vertex_skin_matrices(const LocalMesh& local, const std::vector<Mat4d>& joints,
                                           size_t mesh_index);
   void add_tangents(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned);
-  void add_shading(const LocalMesh& local, const Mat4d& world, const std::vector<Mat4d>* skinned,
-                   const std::vector<Vec3f>& world_positions, const std::vector<uint32_t>& world_indices);
+  void read_morph_targets(LocalMesh& local, const tinygltf::Primitive& primitive, size_t vertex_count,
+                          size_t mesh_index, const std::string& what);
+  void add_shading(const LocalMesh& local, const std::vector<Vec3f>& local_normals, const Mat4d& world,
+                   const std::vector<Mat4d>* skinned, const std::vector<Vec3f>& world_positions,
+                   const std::vector<uint32_t>& world_indices);
 
   const tinygltf::Model& model_;
   const std::string& source_;

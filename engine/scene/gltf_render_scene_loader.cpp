@@ -66,11 +66,13 @@ void warn_about_missing_uv_sets(RenderScene& scene, const std::string& path) {
 RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options) {
   const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
   std::optional<std::vector<std::optional<gltf::Mat4d>>> pose;
+  std::optional<std::vector<std::optional<std::vector<float>>>> morph_weights;
   if (options.animation_time) {
     if (!std::isfinite(*options.animation_time)) throw SceneError(path + ": the animation time is not finite");
     const std::vector<gltf::Animation> animations = gltf::read_animations(model, path);
     const size_t chosen = gltf::find_animation(animations, options.animation.empty() ? "0" : options.animation, path);
     pose = gltf::animated_local_transforms(model, animations[chosen], *options.animation_time);
+    morph_weights = gltf::animated_morph_weights(model, animations[chosen], *options.animation_time);
   }
   const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path, pose ? &*pose : nullptr);
 
@@ -83,7 +85,7 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
                                 options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
                                                                : gltf::MeshInstancer::MissingNormals::flat);
-  gltf::add_mesh_instances(model, path, instances, instancer);
+  gltf::add_mesh_instances(model, path, instances, instancer, morph_weights ? &*morph_weights : nullptr);
   scene.mesh = instancer.take();
   gltf::check_scene_mesh(scene.mesh, path);
   gltf::MeshInstancer::Shading shading = instancer.take_shading();

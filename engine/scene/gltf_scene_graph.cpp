@@ -148,7 +148,7 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
                          std::to_string(node.skin) + ", out of range (the file has " +
                          std::to_string(model.skins.size()) + " skins)");
       }
-      out.meshes.push_back({size_t(node.mesh), world, node.skin});
+      out.meshes.push_back({size_t(node.mesh), world, node.skin, index});
     }
     if (node.camera >= 0) {
       if (static_cast<size_t>(node.camera) >= model.cameras.size()) {

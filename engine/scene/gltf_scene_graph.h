@@ -55,6 +55,7 @@ struct MeshInstance {
   size_t mesh;  ///< index into model.meshes, checked
   Mat4d world;
   int skin = -1;  ///< the node's skin (index into model.skins, checked), -1 for none
+  size_t node = 0;  ///< the node that instances the mesh
 };
 
 struct CameraNode {

@@ -1,6 +1,7 @@
 #include "scene/gltf_skins.h"
 
 #include <cmath>
+#include <optional>
 
 #include "scene/gltf_accessor_reader.h"
 #include "scene/triangle_mesh.h"
@@ -54,12 +55,21 @@ std::vector<Mat4d> joint_matrices(const Skin& skin, const std::vector<Mat4d>& no
 }
 
 void add_mesh_instances(const tinygltf::Model& model, const std::string& source, const SceneInstances& instances,
-                        MeshInstancer& instancer) {
+                        MeshInstancer& instancer, const std::vector<std::optional<std::vector<float>>>* animated_weights) {
   const std::vector<Skin> skins = model.skins.empty() ? std::vector<Skin>{} : read_skins(model, source);
   std::vector<std::vector<Mat4d>> joints(skins.size());
   for (size_t k = 0; k < skins.size(); ++k) joints[k] = joint_matrices(skins[k], instances.node_world);
   for (const MeshInstance& instance : instances.meshes) {
-    instancer.add_instance(instance.mesh, instance.world, instance.skin >= 0 ? &joints[size_t(instance.skin)] : nullptr);
+    // Morph weights: the animation's, else the node's own, else the mesh's defaults (glTF 2.0 "Morph Targets").
+    std::optional<std::vector<float>> weights;
+    if (animated_weights && (*animated_weights)[instance.node]) {
+      weights = *(*animated_weights)[instance.node];
+    } else if (!model.nodes[instance.node].weights.empty()) {
+      const std::vector<double>& w = model.nodes[instance.node].weights;
+      weights = std::vector<float>(w.begin(), w.end());
+    }
+    instancer.add_instance(instance.mesh, instance.world, instance.skin >= 0 ? &joints[size_t(instance.skin)] : nullptr,
+                           weights ? &*weights : nullptr);
   }
 }
 

@@ -3,6 +3,7 @@
 // its inverse bind matrix, and a skinned vertex is the weighted sum of its joints' matrices applied to it
 // (the skinned mesh node's own transform is ignored, as the specification requires).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,11 @@ std::vector<Skin> read_skins(const tinygltf::Model& model, const std::string& so
 std::vector<Mat4d> joint_matrices(const Skin& skin, const std::vector<Mat4d>& node_world);
 
 /// Adds every mesh instance of the scene to the instancer, skinned where the node has a skin (with the
-/// joints' world matrices of `instances`). Throws SceneError for bad skins (read_skins) or skinning data.
+/// joints' world matrices of `instances`) and morphed by the weights of `animated_weights` (per node, from
+/// gltf_animation.h; null or nullopt: the node's own weights, else the mesh's). Throws SceneError for bad
+/// skins (read_skins), skinning data or weight counts.
 void add_mesh_instances(const tinygltf::Model& model, const std::string& source, const SceneInstances& instances,
-                        MeshInstancer& instancer);
+                        MeshInstancer& instancer,
+                        const std::vector<std::optional<std::vector<float>>>* animated_weights = nullptr);
 
 }  // namespace dacrt::gltf

@@ -15,11 +15,7 @@
 namespace dacrt {
 namespace {
 
-using nlohmann::json;
-using scene_testing::GltfWriter;
-using scene_testing::TempDir;
-namespace st = scene_testing;
-using namespace render_scene_testing;
+using namespace render_scene_testing;  // json, GltfWriter, TempDir, st:: (scene_test_support.h)
 
 /// The unit triangle in a node animated by one channel (`path`, keyframes `times` -> `values`), plus a child
 /// node with a second copy of the mesh translated by (0, 0, 5) under it.

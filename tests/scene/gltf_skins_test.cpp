@@ -22,11 +22,7 @@
 namespace dacrt {
 namespace {
 
-using nlohmann::json;
-using scene_testing::GltfWriter;
-using scene_testing::TempDir;
-namespace st = scene_testing;
-using namespace render_scene_testing;
+using namespace render_scene_testing;  // json, GltfWriter, TempDir, st:: (scene_test_support.h)
 
 /// The unit triangle skinned to two joint nodes: joint 0 at the origin, joint 1 translated by (0, 2, 0) (or
 /// as `joint1` says). Vertex 0 follows joint 0, vertex 1 joint 1, vertex 2 half each. The mesh node itself is

@@ -12,11 +12,7 @@
 namespace dacrt {
 namespace {
 
-using nlohmann::json;
-using scene_testing::GltfWriter;
-using scene_testing::TempDir;
-namespace st = scene_testing;
-using namespace render_scene_testing;
+using namespace render_scene_testing;  // json, GltfWriter, TempDir, st:: (scene_test_support.h)
 
 /// triangle_with_material whose primitive has TANGENT (x, y, z, w) at each vertex, and whose node is `node`.
 RenderScene load_with_tangent(const std::vector<float>& tangent, const json& node = json::object(),

@@ -17,6 +17,7 @@ namespace dacrt::render_scene_testing {
 
 using nlohmann::json;
 using scene_testing::GltfWriter;
+using scene_testing::TempDir;
 using scene_testing::unit_triangle;
 namespace st = scene_testing;
 
