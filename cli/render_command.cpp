@@ -1,6 +1,7 @@
 #include "cli/render_command.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -18,8 +19,8 @@
 namespace dacrt::cli {
 namespace {
 
-RenderScene load_scene_with_warnings(const std::string& name_or_path) {
-  RenderScene scene = load_render_scene_any(name_or_path);
+RenderScene load_scene_with_warnings(const std::string& name_or_path, const RenderSceneOptions& scene_options = {}) {
+  RenderScene scene = load_render_scene_any(name_or_path, scene_options);
   for (const std::string& warning : scene.warnings) {
     std::fprintf(stderr, "dacrt-render: warning: %s\n", warning.c_str());
   }
@@ -97,12 +98,14 @@ void print_estimate(const RenderScene& scene, const RenderSettings& s) {
 /// Writes what was asked for and returns the names written, for the summary.
 std::string write_outputs(const RenderOptions& options, const RenderScene& scene, const std::string& hash,
                           const RenderSettings& settings, const RenderResult& result,
-                          const std::optional<ImageDifference>& difference) {
+                          const std::optional<ImageDifference>& difference, const ImageMetadata& extra = {}) {
   std::string written;
   const auto note = [&](const std::string& path) { written += (written.empty() ? "" : ", ") + path; };
   if (!options.out_path.empty()) {
-    const ImageMetadata metadata =
-        output::render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
+    ImageMetadata metadata = output::render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
+    metadata.strings.insert(metadata.strings.end(), extra.strings.begin(), extra.strings.end());
+    metadata.ints.insert(metadata.ints.end(), extra.ints.begin(), extra.ints.end());
+    metadata.floats.insert(metadata.floats.end(), extra.floats.begin(), extra.floats.end());
     output::write_render_exr(options.out_path, result, metadata);
     note(options.out_path);
   }
@@ -149,7 +152,63 @@ bool ends_with_json(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+/// --frames: each frame loaded at its time and rendered as one job, its outputs named by frame_path(). The
+/// range is checked against the animation before the first frame is rendered.
+int run_frames(const RenderOptions& options) {
+  const FrameOptions& f = options.frames;
+  if (!output::is_gltf_path(options.scene)) {
+    throw std::invalid_argument("--frames: the built-in scene '" + (options.scene.empty() ? std::string("cornell") : options.scene) +
+                                "' has no animation (frames need a .gltf or .glb file with one)");
+  }
+  const std::vector<AnimationSummary> animations = list_animations(options.scene);
+  const size_t chosen = choose_animation(animations, f.animation, options.scene);
+  const AnimationSummary& animation = animations[chosen];
+  const std::string name = std::to_string(chosen) + (animation.name.empty() ? "" : " '" + animation.name + "'");
+  const int last_frame = int(std::floor(animation.end * f.fps + 1e-6));
+  if (f.last > last_frame) {
+    char text[200];
+    std::snprintf(text, sizeof text, "--frames: frame %d is at %.4g s, past the end of animation %s (%.4g s: frames 0-%d at --fps %g)",
+                  f.last, f.last / f.fps, name.c_str(), animation.end, last_frame, f.fps);
+    throw std::invalid_argument(text);
+  }
+  // Without a camera of the scene's or the user's, the camera that frames the first frame stays for all of
+  // them: one framed anew per frame would follow the animation's bounds and shake.
+  std::optional<CameraPose> fixed_camera;
+  for (const int frame : f.frames()) {
+    RenderSceneOptions scene_options;
+    scene_options.animation_time = frame / f.fps;
+    scene_options.animation = std::to_string(chosen);
+    RenderOptions one = options;
+    if (fixed_camera) one.settings.camera_pose = fixed_camera;
+    one.out_path = frame_path(options.out_path, frame);
+    one.stats_path = frame_path(options.stats_path, frame);
+    one.preview_path = frame_path(options.preview_path, frame);
+    std::printf("frame %d (t = %.4g s of animation %s)\n", frame, *scene_options.animation_time, name.c_str());
+    std::fflush(stdout);
+    const RenderScene scene = load_scene_with_warnings(options.scene, scene_options);
+    if (!fixed_camera && !options.settings.camera_pose && scene.cameras.empty()) {
+      fixed_camera = choose_camera(scene, options.settings);
+      one.settings.camera_pose = fixed_camera;
+      print_camera(scene, one.settings);
+    }
+    const std::string hash = output::scene_hash(options.scene, scene);
+    const RenderResult result = render_with_progress(scene, one.settings, options.progress, "dacrt-render:");
+    ImageMetadata extra;
+    extra.ints = {{"dacrt/frame", frame}};
+    extra.floats = {{"dacrt/animationTime", float(*scene_options.animation_time)}};
+    extra.strings = {{"dacrt/animation", name}};
+    const std::string written = write_outputs(one, scene, hash, one.settings, result, std::nullopt, extra);
+    print_summary(scene, one.settings, result, std::nullopt, written);
+  }
+  return 0;
+}
+
+}  // namespace
+
 int run_render(const RenderOptions& options) {
+  if (options.frames.enabled) return run_frames(options);
   const RenderSettings& settings = options.settings;
   std::optional<ImageRGBA> reference;
   if (!options.reference_path.empty()) {

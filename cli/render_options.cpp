@@ -93,7 +93,7 @@ const std::vector<std::string>& sweep_only_options() {
 /// What the command line holds as text until it is checked as a whole (lists, vectors, the camera).
 struct RawArguments {
   std::vector<std::string> scenes;
-  std::string environment, methods, eye, target, up, view;
+  std::string environment, methods, eye, target, up, view, frames;
   float fov = CameraPose{}.vertical_fov_degrees;
 };
 
@@ -134,6 +134,15 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   add_integer(app, "--spp", s.spp, 1, kMaxSpp, "N", "samples per pixel")->group(job);
   add_integer(app, "--sample-begin", s.sample_begin, 0, kMaxSpp - 1, "B",
               "render only samples B, B+1, ... of the --spp (a part of the job, for dacrt-merge)")
+      ->group(job);
+  app.add_option("--frames", raw.frames,
+                 "render frames A to B (every STEP-th) of the scene's animation, frame n at n / --fps s;\n"
+                 "each output's #### becomes the frame number")
+      ->option_text("A-B[:STEP]")
+      ->group(job);
+  app.add_option("--fps", o.frames.fps, "frames per second of --frames")->capture_default_str()->group(job);
+  app.add_option("--animation", o.frames.animation, "which animation --frames plays: a name or an index (default: the first)")
+      ->option_text("NAME|INDEX")
       ->group(job);
   add_integer(app, "--sample-count", s.sample_count, 0, kMaxSpp, "N",
               "how many samples from --sample-begin, 0 = to --spp; the EXR holds their mean and\n"
@@ -306,6 +315,20 @@ void resolve_camera(const CLI::App& app, const RawArguments& raw, RenderSettings
 }
 
 /// "16384 x 16384 x 65536 = 1.76e+13"
+}  // namespace
+
+std::string frame_path(const std::string& pattern, int frame) {
+  const size_t begin = pattern.find('#');
+  if (begin == std::string::npos) return pattern;
+  const size_t end = pattern.find_first_not_of('#', begin);
+  const size_t width = (end == std::string::npos ? pattern.size() : end) - begin;
+  std::string number = std::to_string(frame);
+  if (number.size() < width) number.insert(0, width - number.size(), '0');
+  return pattern.substr(0, begin) + number + (end == std::string::npos ? "" : pattern.substr(end));
+}
+
+namespace {
+
 std::string samples_text(uint64_t width, uint64_t height, uint64_t spp) {
   char product[32];
   std::snprintf(product, sizeof product, "%.3g", double(width) * double(height) * double(spp));
@@ -365,6 +388,52 @@ std::string camera_as_options(const CameraPose& pose) {
   return "--eye " + triple(pose.eye) + " --target " + triple(pose.target) + " --up " + triple(pose.up) + " --fov " +
          number(pose.vertical_fov_degrees);
 }
+
+namespace {
+
+/// --frames A-B[:STEP] (and --fps, --animation, which need it): the range read and checked; its outputs must
+/// name the frame with a run of '#' when there is more than one.
+void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions& o) {
+  FrameOptions& f = o.frames;
+  if (!app.count("--frames")) {
+    for (const char* option : {"--fps", "--animation"}) {
+      if (app.count(option)) throw std::invalid_argument(std::string(option) + " needs --frames");
+    }
+    return;
+  }
+  f.enabled = true;
+  const std::string& text = raw.frames;
+  int first = 0, last = 0, step = 1, used = 0;
+  const bool with_step = std::sscanf(text.c_str(), "%d-%d:%d%n", &first, &last, &step, &used) == 3;
+  if (!with_step && !(std::sscanf(text.c_str(), "%d-%d%n", &first, &last, &used) == 2)) used = 0;
+  if (used == 0 || size_t(used) != text.size()) {
+    throw std::invalid_argument("--frames: expected A-B or A-B:STEP (frame numbers from 0), got '" + text + "'");
+  }
+  if (first < 0) throw std::invalid_argument("--frames: frame " + std::to_string(first) + " is negative");
+  if (first > last) {
+    throw std::invalid_argument("--frames: " + text + " is inverted (the first frame, " + std::to_string(first) +
+                                ", comes after the last, " + std::to_string(last) + ")");
+  }
+  if (step < 1) throw std::invalid_argument("--frames: the step must be at least 1, got " + std::to_string(step));
+  if (!(std::isfinite(f.fps) && f.fps > 0.0 && f.fps <= 1000.0)) {
+    throw std::invalid_argument("--fps: " + std::to_string(f.fps) + " is outside (0, 1000]");
+  }
+  f.first = first, f.last = last, f.step = step;
+  if (o.sweep.enabled) throw std::invalid_argument("--frames is not valid with --sweep");
+  if (!o.reference_path.empty()) throw std::invalid_argument("--reference is not valid with --frames (one reference, many frames)");
+  if (f.frames().size() > 1) {
+    for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"--out", &o.out_path},
+                                       {"--stats", &o.stats_path},
+                                       {"--preview", &o.preview_path}}) {
+      if (!path->empty() && path->find('#') == std::string::npos) {
+        throw std::invalid_argument(std::string(option) + ": '" + *path + "' has no #### for the frame number, so " +
+                                    "every frame would overwrite it");
+      }
+    }
+  }
+}
+
+}  // namespace
 
 std::string render_usage() {
   CLI::App app("", "dacrt-render");
@@ -431,6 +500,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     throw std::invalid_argument("--sample-count: samples " + std::to_string(js.sample_begin) + " + " +
                                 std::to_string(js.sample_count) + " run past --spp " + std::to_string(js.spp));
   }
+  resolve_frames(app, raw, o);
   SweepOptions& sw = o.sweep;
   if (sw.enabled && (app.count("--sample-begin") || app.count("--sample-count"))) {
     throw std::invalid_argument(std::string(app.count("--sample-begin") ? "--sample-begin" : "--sample-count") +

@@ -20,6 +20,24 @@ struct SweepOptions {
   std::vector<std::string> outputs;  ///< .csv and/or .json files for the table
 };
 
+/// --frames A-B[:STEP]: an animated glTF file rendered at frames A, A+STEP, ... B, frame n at time n / fps
+/// seconds of the chosen animation; every output path's run of '#' becomes the zero-padded frame number.
+struct FrameOptions {
+  bool enabled = false;
+  int first = 0, last = 0, step = 1;
+  double fps = 24.0;
+  std::string animation;  ///< a name or an index; empty: the first
+  std::vector<int> frames() const {
+    std::vector<int> out;
+    for (int f = first; f <= last; f += step) out.push_back(f);
+    return out;
+  }
+};
+
+/// `pattern` with its first run of '#' replaced by `frame`, zero-padded to the run's length (frame.####.exr ->
+/// frame.0012.exr); unchanged when it has none.
+std::string frame_path(const std::string& pattern, int frame);
+
 struct RenderOptions {
   std::string scene;           ///< file or built-in name; empty: the built-in Cornell box
   RenderSettings settings;     ///< threads resolved: 0 (the default) becomes the number of logical CPUs
@@ -34,6 +52,7 @@ struct RenderOptions {
   bool allow_large = false;    ///< --allow-large: only the renderer's own maxima apply
   uint64_t max_samples = 0;    ///< --max-samples N: width * height * spp up to N; 0: the default limit
   SweepOptions sweep;
+  FrameOptions frames;
   bool help = false;
   bool version = false;
 };

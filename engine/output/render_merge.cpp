@@ -71,12 +71,12 @@ void require_same_job(const Part& a, const Part& b) {
     throw MergeError(a.path + " and " + b.path + " are parts of different jobs: " + what + " is " + in_a + " in " +
                      a.path + ", " + in_b + " in " + b.path);
   };
-  for (const char* name : {"dacrt/sceneHash", "dacrt/method", "dacrt/seed"}) {
+  for (const char* name : {"dacrt/sceneHash", "dacrt/method", "dacrt/seed", "dacrt/animation"}) {
     const std::string x = string_of(a.metadata, name).value_or("(absent)");
     const std::string y = string_of(b.metadata, name).value_or("(absent)");
     if (x != y) differ(name, x, y);
   }
-  for (const char* name : {"dacrt/bounces", "dacrt/spp"}) {
+  for (const char* name : {"dacrt/bounces", "dacrt/spp", "dacrt/frame"}) {
     const std::optional<int> x = int_of(a.metadata, name), y = int_of(b.metadata, name);
     if (x != y) differ(name, x ? std::to_string(*x) : "(absent)", y ? std::to_string(*y) : "(absent)");
   }

@@ -134,10 +134,16 @@ RenderScene render_scene_from_geometry(LoadedScene geometry) {
   return scene;
 }
 
-RenderScene load_render_scene_any(const std::string& name_or_path) {
-  if (name_or_path.empty() || name_or_path == "cornell") return make_cornell_box();
+RenderScene load_render_scene_any(const std::string& name_or_path) { return load_render_scene_any(name_or_path, {}); }
+
+RenderScene load_render_scene_any(const std::string& name_or_path, const RenderSceneOptions& options) {
   const std::string ext = lower_extension(name_or_path);
-  if (ext == ".gltf" || ext == ".glb") return load_render_scene(name_or_path);
+  if (ext == ".gltf" || ext == ".glb") return load_render_scene(name_or_path, options);
+  if (options.animation_time) {
+    throw std::invalid_argument("the built-in scene '" + (name_or_path.empty() ? std::string("cornell") : name_or_path) +
+                                "' has no animation: frames need a .gltf or .glb file with one");
+  }
+  if (name_or_path.empty() || name_or_path == "cornell") return make_cornell_box();
   const std::vector<std::string> names = procedural_scene_names();
   if (std::find(names.begin(), names.end(), name_or_path) != names.end()) {
     return render_scene_from_geometry(make_procedural_scene(name_or_path));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene/loaded_scene.h"
+#include "scene/gltf_render_scene_loader.h"
 #include "scene/render_scene.h"
 
 namespace dacrt {
@@ -28,5 +29,8 @@ RenderScene render_scene_from_geometry(LoadedScene scene);
 /// load_render_scene(path). Throws std::invalid_argument naming the valid choices for anything else, and
 /// whatever the chosen loader throws.
 RenderScene load_render_scene_any(const std::string& name_or_path);
+/// The same with the glTF loader's options; a built-in scene given an animation time is refused (built-in
+/// scenes do not move).
+RenderScene load_render_scene_any(const std::string& name_or_path, const RenderSceneOptions& options);
 
 }  // namespace dacrt

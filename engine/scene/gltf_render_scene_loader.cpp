@@ -124,4 +124,18 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   return scene;
 }
 
+std::vector<AnimationSummary> list_animations(const std::string& path) {
+  const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
+  std::vector<AnimationSummary> out;
+  for (const gltf::Animation& a : gltf::read_animations(model, path)) out.push_back({a.name, a.start, a.end});
+  return out;
+}
+
+size_t choose_animation(const std::vector<AnimationSummary>& animations, const std::string& name_or_index,
+                        const std::string& path) {
+  std::vector<gltf::Animation> named;
+  for (const AnimationSummary& a : animations) named.push_back({a.name, {}, a.start, a.end});
+  return gltf::find_animation(named, name_or_index.empty() ? "0" : name_or_index, path);
+}
+
 }  // namespace dacrt

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "image/image_io.h"
 #include "scene/render_scene.h"
@@ -60,5 +61,18 @@ struct RenderSceneOptions {
 };
 
 RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options = {});
+
+/// A file's animations: name and the times of its first and last keyframe (seconds), in file order, read and
+/// checked as load_render_scene would (SceneError for a malformed one).
+struct AnimationSummary {
+  std::string name;
+  double start = 0, end = 0;
+};
+std::vector<AnimationSummary> list_animations(const std::string& path);
+
+/// The index of the animation `name_or_index` names (a decimal index or a name; empty: 0). Throws SceneError
+/// listing the file's animations when none matches.
+size_t choose_animation(const std::vector<AnimationSummary>& animations, const std::string& name_or_index,
+                        const std::string& path);
 
 }  // namespace dacrt

@@ -1,0 +1,107 @@
+// dacrt-render --frames on an animated glTF written here (a quad sliding along x, one unit per second): one
+// EXR per frame named by its ####, each posed at frame / fps seconds and saying so in its header; ranges that
+// are inverted, past the animation's end or for a scene without one are refused naming the problem.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/cli_test_support.h"
+#include "cli/exr_header.h"
+#include "cli/render_options.h"
+#include "image/image_io.h"
+
+namespace dacrt::cli_testing {
+namespace {
+
+using scene_testing::GltfWriter;
+using scene_testing::TempDir;
+
+/// A unit quad facing +z whose node slides from x = 0 at t = 0 to x = 2 at t = 2 s, lit by a white sky.
+std::string sliding_quad(const TempDir& dir) {
+  GltfWriter w;
+  const int positions = w.add_positions({{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}});
+  const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
+  const int node = w.add_node({{"mesh", w.add_mesh(positions, w.add_indices(indices))}});
+  w.set_scene({node});
+  const std::vector<float> times = {0.f, 2.f}, xs = {0.f, 0.f, 0.f, 2.f, 0.f, 0.f};
+  const int input = w.add_accessor(w.add_view(times.data(), 8), scene_testing::kFloat, 2, "SCALAR");
+  const int output = w.add_accessor(w.add_view(xs.data(), 24), scene_testing::kFloat, 2, "VEC3");
+  w.doc["animations"].push_back({{"name", "slide"},
+                                 {"samplers", {{{"input", input}, {"output", output}}}},
+                                 {"channels", {{{"sampler", 0}, {"target", {{"node", node}, {"path", "translation"}}}}}}});
+  return w.write_embedded(dir, "slide.gltf");
+}
+
+std::vector<std::string> frame_job(const std::string& scene, std::vector<std::string> more) {
+  std::vector<std::string> args{scene, "--width", "24", "--height", "8", "--spp", "1", "--bounces", "1", "--threads",
+                                "1", "--environment", "1", "--eye", "1,0,4", "--target", "1,0,0", "--fov", "40"};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+/// The mean x of the pixels the quad covers (alpha 1), in pixels.
+double covered_centre_x(const ImageRGBA& image) {
+  double sum = 0, n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y)[3] > 0.5f) sum += x, ++n;
+  return n > 0 ? sum / n : -1.0;
+}
+
+TEST(DacrtRenderFrames, EachFrameIsPosedAtItsTimeAndNamedByItsNumber) {
+  TempDir dir;
+  const std::string scene = sliding_quad(dir);
+  const CliRun run = run_cli(dir, frame_job(scene, {"--frames", "0-2", "--fps", "1", "--out", "f.###.exr",
+                                                    "--stats", "f.###.json"}));
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  double previous = -1;
+  for (int frame = 0; frame <= 2; ++frame) {
+    const std::string name = "f.00" + std::to_string(frame) + ".exr";
+    ASSERT_TRUE(std::filesystem::exists(dir.file(name))) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("f.00" + std::to_string(frame) + ".json")));
+    const ExrHeader header = read_exr_header(dir.file(name));
+    EXPECT_EQ(header.int_value("dacrt/frame"), frame);
+    EXPECT_FLOAT_EQ(header.float_value("dacrt/animationTime"), float(frame));
+    EXPECT_EQ(header.string_value("dacrt/animation"), "0 'slide'");
+    const double centre = covered_centre_x(read_image(dir.file(name)));
+    EXPECT_GT(centre, previous) << "the quad slides right, frame " << frame;
+    previous = centre;
+  }
+  EXPECT_NE(run.out.find("frame 2 (t = 2 s of animation 0 'slide')"), std::string::npos) << run.out;
+}
+
+TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
+  TempDir dir;
+  const std::string scene = sliding_quad(dir);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--frames", "3-1", "--out", "f.#.exr"}, "--frames: 3-1 is inverted"},
+      {{"--frames", "0-49", "--out", "f.#.exr"}, "--frames: frame 49 is at 2.042 s, past the end of animation 0 'slide'"},
+      {{"--frames", "0-1", "--out", "f.exr"}, "--out: 'f.exr' has no #### for the frame number"},
+      {{"--frames", "0-2:0", "--out", "f.#.exr"}, "--frames: the step must be at least 1"},
+      {{"--frames", "a-b", "--out", "f.#.exr"}, "--frames: expected A-B or A-B:STEP"},
+      {{"--frames", "0-1", "--animation", "run", "--out", "f.#.exr"}, "no animation 'run' (the file has 0 'slide')"},
+      {{"--fps", "30", "--out", "f.exr"}, "--fps needs --frames"},
+  };
+  for (const auto& [more, message] : cases) {
+    const CliRun run = run_cli(dir, frame_job(scene, more));
+    EXPECT_NE(run.exit_status, 0) << message;
+    EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+  }
+  const CliRun builtin = run_cli(dir, {"--frames", "0-1", "--out", "f.#.exr"});
+  EXPECT_EQ(builtin.exit_status, 2);
+  EXPECT_NE(builtin.err.find("the built-in scene 'cornell' has no animation"), std::string::npos) << builtin.err;
+}
+
+TEST(FramePath, ReplacesTheFirstRunOfHashesByTheZeroPaddedFrame) {
+  EXPECT_EQ(cli::frame_path("frame.####.exr", 12), "frame.0012.exr");
+  EXPECT_EQ(cli::frame_path("a#.png", 7), "a7.png");
+  EXPECT_EQ(cli::frame_path("x##", 123), "x123");
+  EXPECT_EQ(cli::frame_path("plain.exr", 3), "plain.exr");
+  EXPECT_EQ(cli::frame_path("", 3), "");
+}
+
+}  // namespace
+}  // namespace dacrt::cli_testing
