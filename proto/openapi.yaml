@@ -755,6 +755,14 @@ components:
           maximum: 100
           default: 0
           description: higher runs first; jobs of one priority run in the order they were queued
+        referenceJobId:
+          type: string
+          pattern: '^([0-9a-f]{32})?$'
+          description: >-
+            a succeeded job of the same width and height: once rendered, this job's image is compared with its
+            image and statistics.vsReference (and stats.json's "reference") get the RMSE, relative MSE and PSNR,
+            as dacrt-render --reference computes them; 400 naming referenceJobId when the job does not exist, has
+            not succeeded or has another size. Empty: none
 
     JobState:
       type: string
@@ -806,6 +814,19 @@ components:
         reportJson:
           type: string
           description: never sent over HTTP (GET /v1/jobs/{id}/stats.json serves the report); only gRPC's GetStatistics sets it
+        vsReference: {$ref: '#/components/schemas/ImageDifference'}
+    ImageDifference:
+      type: object
+      description: the error of the job's image against its referenceJobId's over RGB
+      properties:
+        jobId: {type: string, description: the reference job}
+        rmse: {type: number, format: double}
+        relativeMse: {type: number, format: double, description: "mean of (x - r)^2 / (r^2 + 0.01)"}
+        psnrDb:
+          description: PSNR in dB with peak 1; "Infinity" for identical images
+          oneOf:
+            - {type: number, format: double}
+            - {type: string, enum: [Infinity]}
     Job:
       type: object
       properties:

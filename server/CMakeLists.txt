@@ -34,6 +34,34 @@ target_link_libraries(dacrt_service_core PUBLIC dacrt::proto dacrt::output dacrt
   PRIVATE nlohmann_json::nlohmann_json LibArchive::LibArchive)
 add_library(dacrt::service_core ALIAS dacrt_service_core)
 
+# The browser viewer (viewer/): with Node.js and npm, `npm ci` (from the committed package-lock.json) and esbuild
+# bundle it at build time into build/server/viewer/, and viewer/build.mjs writes viewer_bundle.cpp, which
+# compiles the files into dacrt-server. Without them the server serves a page that says how to get the viewer.
+find_program(DACRT_NPM npm)
+find_program(DACRT_NODE node)
+set(viewer_dir ${CMAKE_SOURCE_DIR}/viewer)
+if(DACRT_NPM AND DACRT_NODE)
+  set(DACRT_VIEWER_BUNDLE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.cpp)
+  file(GLOB_RECURSE viewer_sources CONFIGURE_DEPENDS ${viewer_dir}/src/*)
+  add_custom_command(
+    OUTPUT ${viewer_dir}/node_modules/.package-lock.json
+    COMMAND ${DACRT_NPM} ci --no-audit --no-fund --loglevel=error
+    WORKING_DIRECTORY ${viewer_dir}
+    DEPENDS ${viewer_dir}/package.json ${viewer_dir}/package-lock.json
+    COMMENT "viewer: npm ci"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${DACRT_VIEWER_BUNDLE_SOURCE}
+    COMMAND ${DACRT_NODE} build.mjs --outdir ${CMAKE_CURRENT_BINARY_DIR}/viewer --embed ${DACRT_VIEWER_BUNDLE_SOURCE}
+    WORKING_DIRECTORY ${viewer_dir}
+    DEPENDS ${viewer_dir}/node_modules/.package-lock.json ${viewer_dir}/build.mjs ${viewer_sources}
+    COMMENT "viewer: esbuild bundle, embedded as viewer_bundle.cpp"
+    VERBATIM)
+else()
+  message(STATUS "dacrt-server: no node/npm found; the viewer at / is a page that says how to build it")
+  set(DACRT_VIEWER_BUNDLE_SOURCE http/viewer_fallback.cpp)
+endif()
+
 add_library(dacrt_service_http STATIC
   http/access_log.cpp
   http/http_errors.cpp
@@ -48,6 +76,8 @@ add_library(dacrt_service_http STATIC
   http/scene_handlers.cpp
   http/service_handlers.cpp
   http/socket_stream.cpp
+  http/viewer_assets.cpp
+  ${DACRT_VIEWER_BUNDLE_SOURCE}
 )
 target_link_libraries(dacrt_service_http PUBLIC dacrt::service_core PkgConfig::HTTPLIB
   PRIVATE nlohmann_json::nlohmann_json)

@@ -260,6 +260,7 @@ SubmitResult Backend::submit_job(v1::RenderJob spec, const std::string& idempote
     throw ApiError(ErrorCode::not_found, "sceneId: no scene with the id '" + filled.scene_id() + "'", "sceneId");
   }
   check_job_against_scene(filled, *scene);
+  if (!filled.reference_job_id().empty()) check_reference_job(filled, s.jobs.find(filled.reference_job_id()));
   s.check_queue_room();
   v1::Job job;
   job.set_id(new_job_id());

@@ -24,7 +24,8 @@ const char* output_content_type(v1::OutputKind kind) {
 }
 
 void write_job_outputs(const std::filesystem::path& job_folder, const RenderScene& scene, const std::string& scene_hash,
-                       const RenderSettings& settings, const RenderResult& result) {
+                       const RenderSettings& settings, const RenderResult& result,
+                       const std::optional<ImageDifference>& vs_reference) {
   const std::filesystem::path exr = output_path(job_folder, v1::OUTPUT_KIND_EXR);
   const std::filesystem::path png = output_path(job_folder, v1::OUTPUT_KIND_PREVIEW_PNG);
   const std::filesystem::path stats = output_path(job_folder, v1::OUTPUT_KIND_STATS_JSON);
@@ -32,7 +33,7 @@ void write_job_outputs(const std::filesystem::path& job_folder, const RenderScen
   output::write_render_exr(exr.string(), result,
                         output::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0));
   write_png_preview(png.string(), result.color, 0.f);
-  write_file_durably(stats, render_report_json(scene, settings, result));
+  write_file_durably(stats, render_report_json(scene, settings, result, vs_reference));
   sync_file(exr);
   sync_file(png);
   sync_directory(job_folder);

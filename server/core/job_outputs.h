@@ -3,9 +3,11 @@
 // with the dacrt/* metadata, the PNG preview at exposure 0 and the statistics report, in <data>/jobs/<id>/.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "dacrt/v1/render.pb.h"
+#include "image/image_io.h"
 #include "render/renderer.h"
 #include "scene/render_scene.h"
 
@@ -17,8 +19,11 @@ const char* output_content_type(v1::OutputKind kind);
 
 /// Writes the three files (each atomically) and syncs them and the folder, so that a record saying SUCCEEDED is
 /// never on disk before its files. `scene_hash` is the EXR's dacrt/sceneHash ("sha256:...").
+/// `vs_reference`: the error against the job's reference image, written into stats.json as dacrt-render
+/// --reference writes it.
 void write_job_outputs(const std::filesystem::path& job_folder, const RenderScene& scene, const std::string& scene_hash,
-                       const RenderSettings& settings, const RenderResult& result);
+                       const RenderSettings& settings, const RenderResult& result,
+                       const std::optional<ImageDifference>& vs_reference = std::nullopt);
 
 /// Removes whatever outputs a failed or cancelled attempt left.
 void remove_job_outputs(const std::filesystem::path& job_folder);

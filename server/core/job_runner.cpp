@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <new>
+#include <stdexcept>
 
+#include "image/image_io.h"
 #include "render/renderer.h"
 #include "server/core/job_outputs.h"
 #include "server/core/job_validation.h"
@@ -81,6 +83,16 @@ std::string seconds_text(double ms) {
 }
 
 }  // namespace
+
+ImageRGBA JobRunner::read_reference_image(const std::string& reference_id) const {
+  const std::filesystem::path exr = output_path(jobs_.job_folder(reference_id), v1::OUTPUT_KIND_EXR);
+  try {
+    return read_image(exr.string());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("referenceJobId: the image of the reference job " + reference_id +
+                             " cannot be read (was the job deleted?): " + e.what());
+  }
+}
 
 JobRunner::JobRunner(SceneStore& scenes, JobStore& jobs, Metrics& metrics, int threads_per_job,
                      uint64_t max_paths_per_wave)
@@ -181,6 +193,10 @@ void JobRunner::run(const std::string& id, int worker_number) {
     throw_if_cancelled(&control->stop);
     progress.publish(kRenderStart, "load", 0);
 
+    // The reference's image is read before the render, as dacrt-render reads --reference: a reference deleted
+    // since the submission fails the job at once, not after the render.
+    std::optional<ImageRGBA> reference;
+    if (!spec.reference_job_id().empty()) reference = read_reference_image(spec.reference_job_id());
     RenderSettings settings = render_settings_for(spec, threads_per_job_);
     settings.cancel = &control->stop;
     if (max_paths_per_wave_ > 0) settings.max_paths_per_wave = max_paths_per_wave_;
@@ -199,7 +215,9 @@ void JobRunner::run(const std::string& id, int worker_number) {
 
     progress.publish(kRenderEnd, "write", 0);
     const Clock::time_point write_start = Clock::now();
-    write_job_outputs(folder, *scene.scene, scene.hash, settings, result);
+    std::optional<ImageDifference> difference;
+    if (reference) difference = compare_images(result.color, *reference);
+    write_job_outputs(folder, *scene.scene, scene.hash, settings, result, difference);
     timings.set_write_ms(ms_between(write_start, Clock::now()));
     // The client may have asked while the files were written, or asks now: then finish() leaves the job
     // CANCELLING, and it ends cancelled (never CANCELLING -> SUCCEEDED).
@@ -209,6 +227,13 @@ void JobRunner::run(const std::string& id, int worker_number) {
                  metrics_.add_render(settings.method, st.rays, st.total_ms / 1000.0);
                  record_timings(job);
                  fill_statistics(*job.mutable_statistics(), st);
+                 if (difference) {
+                   v1::ImageDifference& error = *job.mutable_statistics()->mutable_vs_reference();
+                   error.set_job_id(spec.reference_job_id());
+                   error.set_rmse(difference->rmse);
+                   error.set_relative_mse(difference->relative_mse);
+                   error.set_psnr_db(difference->psnr_db);
+                 }
                  job.mutable_progress()->set_fraction(1.0);
                  job.mutable_progress()->set_eta_seconds(0.0);
                  job.clear_warnings();

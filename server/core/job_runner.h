@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "image/image_io.h"
 #include "server/core/job_store.h"
 #include "server/core/metrics.h"
 #include "server/core/scene_store.h"
@@ -35,6 +36,8 @@ class JobRunner {
   /// Queued to running (durably); nullopt when it is not to run (cancelled while it waited, or the record could
   /// not be written).
   std::optional<Started> start(const std::string& id, int worker_number, std::chrono::steady_clock::time_point now);
+  /// The EXR of a reference job (RenderJob.reference_job_id), or std::runtime_error naming referenceJobId.
+  ImageRGBA read_reference_image(const std::string& reference_id) const;
 
   SceneStore& scenes_;
   JobStore& jobs_;

@@ -154,6 +154,13 @@ std::optional<v1::Job> JobStore::find_by_token(const std::string& token) const {
   return whole_record(*jobs_.at(found->second));
 }
 
+std::optional<v1::Job> JobStore::find(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  const auto found = jobs_.find(id);
+  if (found == jobs_.end()) return std::nullopt;
+  return whole_record(*found->second);
+}
+
 void JobStore::insert(const v1::Job& job) {
   auto entry = std::make_shared<JobEntry>();
   entry->job = job;

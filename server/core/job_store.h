@@ -74,6 +74,7 @@ class JobStore {
 
   /// The job a client token names, if any.
   std::optional<v1::Job> find_by_token(const std::string& token) const;
+  std::optional<v1::Job> find(const std::string& id) const;  ///< nullopt when no job has the id
   /// Creates the job's folder and writes its record durably, then adds it (a job is on disk before anyone can
   /// see it). ApiError(internal) when the write fails.
   void insert(const v1::Job& job);

@@ -7,6 +7,7 @@
 #include "server/core/api_error.h"
 #include "server/core/ids.h"
 #include "server/core/job_defaults.h"
+#include "server/core/job_store.h"
 
 namespace dacrt::server {
 namespace {
@@ -221,7 +222,26 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
   check_job_name(job.name(), "name");
   check_labels(job.labels(), "labels");
   job.set_priority(checked_int(true, spec.priority(), 0, "priority", kMinJobPriority, kMaxJobPriority));
+  if (!job.reference_job_id().empty() && !is_job_id(job.reference_job_id())) {
+    refuse("referenceJobId", "is not a job id (32 lowercase hex digits)");
+  }
   return job;
+}
+
+void check_reference_job(const v1::RenderJob& filled, const std::optional<v1::Job>& reference) {
+  const std::string& id = filled.reference_job_id();
+  if (id.empty()) return;
+  if (!reference) refuse("referenceJobId", "no job with the id '" + id + "'");
+  if (reference->state() != v1::JOB_STATE_SUCCEEDED) {
+    refuse("referenceJobId", "the job " + id + " is " + job_state_name(reference->state()) +
+                                 "; a reference must have succeeded");
+  }
+  const v1::RenderJob& r = reference->spec();
+  if (r.width() != filled.width() || r.height() != filled.height()) {
+    refuse("referenceJobId", "the job " + id + " is " + std::to_string(r.width()) + "x" + std::to_string(r.height()) +
+                                 ", this job " + std::to_string(filled.width()) + "x" +
+                                 std::to_string(filled.height()) + "; a reference must have the same size");
+  }
 }
 
 void check_job_against_scene(const v1::RenderJob& filled, const v1::Scene& scene) {

@@ -4,6 +4,7 @@
 // path of the bad value ("width", "camera.pose.eye.x") and whose message starts with that path, as the HTTP
 // error body shows it.
 
+#include <optional>
 #include <string>
 
 #include "dacrt/v1/render.pb.h"
@@ -53,6 +54,11 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds);
 
 /// The checks that need the scene: a camera index below the scene's camera count (ApiError(not_found,
 /// "camera.index") otherwise).
+/// A filled job's referenceJobId against that job (nullopt: none has the id): it must have succeeded and have
+/// the same width and height. ApiError(invalid_argument, field referenceJobId) otherwise; nothing when no
+/// reference is named.
+void check_reference_job(const v1::RenderJob& filled, const std::optional<v1::Job>& reference);
+
 void check_job_against_scene(const v1::RenderJob& filled, const v1::Scene& scene);
 
 /// The engine's settings of a validated job. A job's threads of 0 become `threads_per_job` (>= 1).

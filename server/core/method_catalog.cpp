@@ -75,6 +75,9 @@ void add_parameters(v1::Method& method, const JobBounds& bounds) {
       "filters on them");
   add(method, "priority", "int32", "0", to_string(kMinJobPriority), to_string(kMaxJobPriority),
       "Higher runs first; jobs of one priority run in the order they were queued");
+  add(method, "referenceJobId", "string", "", "", "",
+      "A succeeded job of the same width and height: the image's RMSE, relative MSE and PSNR against its image "
+      "go into the statistics (as dacrt-render --reference)");
 }
 
 }  // namespace

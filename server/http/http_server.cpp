@@ -18,6 +18,7 @@
 #include "server/http/http_handlers.h"
 #include "server/http/http_listener.h"
 #include "server/http/http_routes.h"
+#include "server/http/viewer_assets.h"
 
 namespace dacrt::server {
 namespace {
@@ -95,6 +96,16 @@ struct HttpServer::Impl {
 
   /// The checks made before a handler runs, before the body is read. Returns true when it answered (an error).
   bool refuse_early(const Request& request, Response& response) {
+    // The viewer's files need no token (the page asks for it); they are not API routes (not in openapi.yaml).
+    if (find_viewer_asset(request.path)) {
+      if (request.method == "GET" || request.method == "HEAD") return false;
+      response.set_header("Allow", "GET");
+      set_error_response(response, ApiError(ErrorCode::method_not_allowed,
+                                            quote_request_text(request.path, 120) + " takes GET, not " +
+                                                quote_request_text(request.method, 16)));
+      if (declares_body(request)) close_connection_after_answer(response);
+      return true;
+    }
     const RouteMatch match = match_route(request.method, request.path);
     try {
       if (!options.token.empty() && match.needs_auth) {
@@ -254,8 +265,25 @@ struct HttpServer::Impl {
     });
   }
 
-  /// Registers every route of http_routes() with its handler: the table is what the server serves.
+  /// Registers every route of http_routes() with its handler: the table is what the server serves. And the
+  /// viewer's files.
   void register_routes() {
+    for (const ViewerAsset& asset : viewer_assets()) {
+      std::string pattern;  // httplib matches a regex: the dot of "app.js" is literal
+      for (const char c : asset.path) pattern += c == '.' ? std::string("\\.") : std::string(1, c);
+      server.Get(pattern, [&asset](const Request&, Response& response) {
+        response.set_content(asset.body.data(), asset.body.size(), std::string(asset.content_type));
+        // The bundle's names do not change between builds: the browser asks again each time (a small answer
+        // with a new server), rather than running an old viewer against a new API.
+        response.set_header("Cache-Control", "no-cache");
+        response.set_header("X-Content-Type-Options", "nosniff");
+        // Everything the viewer loads comes from this server: no CDN, no inline script. Observable Plot puts
+        // <style> elements into its SVG, hence the inline styles.
+        response.set_header("Content-Security-Policy",
+                            "default-src 'self'; img-src 'self' blob: data:; style-src 'self' 'unsafe-inline'; "
+                            "frame-ancestors 'none'");
+      });
+    }
     for (const HttpRoute& route : http_routes()) {
       switch (route.id) {
         case RouteId::upload_scene: add_reading(route, handle_upload_scene); break;

@@ -32,6 +32,7 @@ MODELS: dict[str, type[BaseModel]] = {
     "JobProgress": models.JobProgress,
     "Timings": models.Timings,
     "Statistics": models.Statistics,
+    "ImageDifference": models.ImageDifference,
     "Job": models.Job,
     "ListJobsResponse": models.ListJobsResponse,
     "MethodParameter": models.MethodParameter,
@@ -62,6 +63,9 @@ def openapi_type(schema: dict[str, Any], schemas: dict[str, Any]) -> str:
     if "oneOf" in schema and all(("$ref" in s and s["$ref"].endswith("UInt64")) or s.get("type") == "integer"
                                  for s in schema["oneOf"]):
         return "uint64"
+    if "oneOf" in schema and {s.get("type") for s in schema["oneOf"]} == {"number", "string"} and all(
+            s.get("enum", ["Infinity"]) == ["Infinity"] for s in schema["oneOf"]):
+        return "float"  # a double that may be infinite: proto3 JSON writes +inf as "Infinity"
     if "enum" in schema:
         return "enum[" + "|".join(str(v) for v in schema["enum"]) + "]"
     kind = schema.get("type")

@@ -290,5 +290,32 @@ TEST_F(GrpcJobs, SameClientTokenOrIdempotencyKeyReturnsTheSameJob) {
   EXPECT_EQ(keyed().id(), third.id());
 }
 
+TEST_F(GrpcJobs, AReferenceJobGivesTheErrorAgainstItsImageAndABadOneIsRefusedNamingTheField) {
+  v1::RenderJob spec;
+  spec.set_scene_id("cornell");
+  spec.set_width(24);
+  spec.set_height(16);
+  spec.set_spp(2);
+  spec.set_bounces(2);
+  const v1::Job reference = wait_for_final_state(stub(), submit(stub(), spec).id());
+  ASSERT_EQ(reference.state(), v1::JOB_STATE_SUCCEEDED) << reference.error();
+  spec.set_spp(1);
+  spec.set_reference_job_id(reference.id());
+  const v1::Job job = wait_for_final_state(stub(), submit(stub(), spec).id());
+  ASSERT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED) << job.error();
+  EXPECT_EQ(job.statistics().vs_reference().job_id(), reference.id());
+  EXPECT_GT(job.statistics().vs_reference().rmse(), 0.0);  // 1 spp against 2
+  EXPECT_GT(job.statistics().vs_reference().psnr_db(), 0.0);
+
+  spec.set_width(25);
+  v1::SubmitJobRequest request;
+  *request.mutable_job() = spec;
+  v1::Job refused;
+  auto context = call_context();
+  const grpc::Status status = stub().SubmitJob(context.get(), request, &refused);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(trailing_metadata(*context, "dacrt-error-field"), "referenceJobId");
+}
+
 }  // namespace
 }  // namespace dacrt::server::testing::grpc_client

@@ -316,7 +316,8 @@ TEST_F(HttpEndpoints, MetricsAreInThePrometheusTextFormat) {
 TEST_F(HttpEndpoints, UnknownRouteIs404AndWrongMethodIs405WithAllow) {
   HttpTestClient http = client();
   EXPECT_TRUE(is_error(http.get("/v2/jobs"), 404, "not_found", ""));
-  EXPECT_TRUE(is_error(http.get("/"), 404, "not_found", ""));
+  EXPECT_TRUE(is_error(http.get("/index.html"), 404, "not_found", ""));  // the viewer is at /, nowhere else
+  EXPECT_TRUE(is_error(http.get("/viewer/none.js"), 404, "not_found", ""));
   const HttpReply wrong = http.send("PUT", "/v1/jobs");
   EXPECT_TRUE(is_error(wrong, 405, "method_not_allowed", ""));
   EXPECT_EQ(wrong.header("Allow"), "POST, GET");

@@ -185,6 +185,8 @@ class RenderJob(_Model):
     name: str | None = None
     labels: dict[str, str] | None = None
     priority: int | None = None
+    # A succeeded job of the same size: the error against its image goes into statistics.vs_reference.
+    reference_job_id: str | None = None
 
 
 class StateChange(_Model):
@@ -210,6 +212,15 @@ class Timings(_Model):
     write_ms: float = 0.0
 
 
+class ImageDifference(_Model):
+    """The error of a job's image against its reference job's over RGB (psnr_db is inf for identical images)."""
+
+    job_id: str = ""
+    rmse: float = 0.0
+    relative_mse: float = 0.0
+    psnr_db: float = 0.0
+
+
 class Statistics(_Model):
     rays: UInt64 = 0
     rays_per_second: float = 0.0
@@ -219,6 +230,8 @@ class Statistics(_Model):
     waves: UInt64 = 0
     effects: list[Effect] = Field(default_factory=list)
     report_json: str | None = None  # only in gRPC GetStatistics; over HTTP stats.json is the report
+    vs_reference: ImageDifference | None = None  # with RenderJob.reference_job_id
+
 
 
 class Job(_Model):

@@ -1,0 +1,137 @@
+// The charts: rows of shape.ts drawn as SVG by Observable Plot. Every mark that stands for a number carries it
+// as data-* attributes (and a <title> with its unit), so that a test, or a person with a screen reader's element
+// list, reads the exact value of stats.json that the bar or dot shows.
+import * as Plot from "@observablehq/plot";
+import { formatCount, formatMs } from "./format";
+import type { AccuracyPoint, RateRow, RayRow, TestRow, TimeRow } from "./shape";
+
+type Attrs<T> = (d: T) => Record<string, string | number>;
+
+/** A Plot render transform that puts attrs(datum) on the mark's i-th element (marks draw one element per datum
+ *  of their index, in order). */
+function tagged<T>(data: T[], attrs: Attrs<T>) {
+  // eslint-disable-next-line @typescript-eslint/no-explicit-any
+  return (index: number[], scales: any, values: any, dimensions: any, context: any, next: any) => {
+    const g = next(index, scales, values, dimensions, context) as SVGGElement;
+    const elements = Array.from(g.children);
+    index.forEach((i, k) => {
+      const element = elements[k];
+      if (!element) return;
+      for (const [name, value] of Object.entries(attrs(data[i]))) element.setAttribute(`data-${name}`, String(value));
+    });
+    return g;
+  };
+}
+
+export interface ChartOptions { width: number; grouped: boolean }
+
+function finish(chart: SVGSVGElement | HTMLElement, name: string, label: string): HTMLElement {
+  const figure = document.createElement("figure");
+  figure.className = "chart";
+  figure.dataset.chart = name;
+  const caption = document.createElement("figcaption");
+  caption.textContent = label;
+  figure.append(caption, chart);
+  chart.setAttribute("role", "img");
+  chart.setAttribute("aria-label", label);
+  return figure;
+}
+
+function common(options: ChartOptions) {
+  return { width: options.width, height: 240, marginLeft: 64, marginRight: options.grouped ? 70 : 20, marginBottom: 36,
+           style: { fontSize: "12px" }, color: { legend: true } };
+}
+
+/** Stacked bars of trace and shade time per bounce; grouped: one bar per job within each bounce. */
+export function timeChart(rows: TimeRow[], options: ChartOptions): HTMLElement {
+  const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
+  const chart = Plot.plot({
+    ...common(options),
+    x: { label: options.grouped ? null : "bounce" },
+    fx: { label: "bounce" },
+    y: { label: "time (ms)", grid: true },
+    color: { legend: true, domain: ["trace", "shade"], range: ["#4269d0", "#efb118"] },
+    marks: [
+      Plot.barY(rows, { ...x, y: "ms", fill: "part", title: (d: TimeRow) => `${d.group} bounce ${d.bounce}: ${d.part} ${formatMs(d.ms)}`,
+                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, part: d.part, ms: d.ms })) }),
+      Plot.ruleY([0]),
+    ],
+  });
+  return finish(chart, "time-per-bounce", "Time per bounce: trace and shade (ms)");
+}
+
+export function raysChart(rows: RayRow[], options: ChartOptions): HTMLElement {
+  const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
+  const chart = Plot.plot({
+    ...common(options),
+    x: { label: options.grouped ? null : "bounce" },
+    fx: { label: "bounce" },
+    y: { label: "rays", grid: true, tickFormat: "s" },
+    color: { legend: true, domain: ["camera", "secondary", "shadow", "refraction", "continuation"] },
+    marks: [
+      Plot.barY(rows, { ...x, y: "rays", fill: "kind", title: (d: RayRow) => `${d.group} bounce ${d.bounce}: ${formatCount(d.rays)} ${d.kind} rays`,
+                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, kind: d.kind, rays: d.rays })) }),
+      Plot.ruleY([0]),
+    ],
+  });
+  return finish(chart, "rays-per-bounce", "Rays per bounce by kind");
+}
+
+export function testsChart(rows: TestRow[], options: ChartOptions): HTMLElement {
+  // Side by side within each bounce: box tests outnumber triangle tests several times over. Grouped by job: a row
+  // of facets per test, a bar per job in each bounce.
+  const channels = options.grouped ? { fx: "bounce", fy: "test", x: "group" } : { fx: "bounce", x: "test" };
+  const chart = Plot.plot({
+    ...common(options),
+    height: options.grouped ? 340 : 220,
+    fx: { label: "bounce" },
+    fy: { label: null },
+    x: { label: null, axis: options.grouped ? "bottom" : null },
+    y: { label: "tests", grid: true, tickFormat: "s" },
+    color: { legend: true, domain: ["ray/box", "ray/triangle"], range: ["#3ca951", "#ff725c"] },
+    marks: [
+      Plot.barY(rows, { ...channels, y: "tests", fill: "test",
+                        title: (d: TestRow) => `${d.group} bounce ${d.bounce}: ${formatCount(d.tests)} ${d.test} tests`,
+                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, test: d.test, tests: d.tests })) }),
+      Plot.ruleY([0]),
+    ],
+  });
+  return finish(chart, "tests-per-bounce", "Ray/box and ray/triangle tests per bounce");
+}
+
+export function rateChart(rows: RateRow[], options: ChartOptions): HTMLElement {
+  const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
+  const chart = Plot.plot({
+    ...common(options),
+    x: { label: options.grouped ? null : "bounce" },
+    fx: { label: "bounce" },
+    y: { label: "rays per second of trace time", grid: true, tickFormat: "s" },
+    color: { legend: options.grouped },
+    marks: [
+      Plot.barY(rows, { ...x, y: "raysPerSecond", fill: options.grouped ? "group" : "#6cc5b0",
+                        title: (d: RateRow) => `${d.group} bounce ${d.bounce}: ${formatCount(d.raysPerSecond, "rays/s")}`,
+                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, "rays-per-second": d.raysPerSecond })) }),
+      Plot.ruleY([0]),
+    ],
+  });
+  return finish(chart, "rays-per-second", "Rays per second of trace time, per bounce");
+}
+
+/** Error against the reference by render time, one line per method (log y). */
+export function accuracyChart(points: AccuracyPoint[], metric: "rmse" | "relativeMse", options: ChartOptions): HTMLElement {
+  const finite = points.filter((p) => Number.isFinite(p[metric]) && p[metric] > 0);
+  const chart = Plot.plot({
+    ...common(options),
+    height: 300,
+    x: { label: "render time (s)", grid: true },
+    y: { label: metric === "rmse" ? "RMSE against the reference" : "relative MSE against the reference", type: "log", grid: true },
+    color: { legend: true },
+    marks: [
+      Plot.line(finite, { x: "seconds", y: metric, stroke: "method" }),
+      Plot.dot(finite, { x: "seconds", y: metric, fill: "method", r: 4,
+                         title: (d: AccuracyPoint) => `${d.method}, ${d.spp} spp: ${d[metric].toPrecision(3)} in ${d.seconds.toFixed(3)} s`,
+                         render: tagged(finite, (d) => ({ method: d.method, job: d.jobId, seconds: d.seconds, value: d[metric] })) }),
+    ],
+  });
+  return finish(chart, `accuracy-${metric}`, `${metric === "rmse" ? "RMSE" : "Relative MSE"} against the reference vs render time`);
+}
