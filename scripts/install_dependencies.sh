@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds with, only those missing. Needs root (or sudo).
+# Installs the Debian 12 packages the project builds with, only those missing. Needs root (or sudo). Node.js and
+# npm build the browser viewer (viewer/); Chromium runs its tests (client/python/tests/test_viewer.py).
 set -euo pipefail
 source "$(dirname "$0")/lib/install_missing_packages.sh"
 
@@ -10,5 +11,9 @@ packages=(
   libcli11-dev libcpp-httplib-dev libarchive-dev libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   curl
   python3 python3-venv python3-dev
+  nodejs chromium
 )
+# npm: Debian's package, unless a nodejs from elsewhere (NodeSource's ships npm in it) already gives the command;
+# the two conflict.
+command -v npm > /dev/null || packages+=(npm)
 install_missing_packages dependencies "${packages[@]}"

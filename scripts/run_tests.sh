@@ -2,7 +2,8 @@
 # The README's test command: installs what is missing, builds, and runs every test through ctest; then runs the
 # tracer-level engine suites again with the kernels an AVX2 machine and an SSE-only machine use, forced on this
 # CPU through DACRT_MAX_ISA (engine/simd/cpu_isa.h), so that every machine checks the paths other users take.
-# Last, in .venv/: the Python client (client/python: ruff, mypy --strict and pytest against the built binaries),
+# Then the viewer's unit tests (node --test). Last, in .venv/: the Python client (client/python: ruff, mypy
+# --strict and pytest against the built binaries, the viewer in Chromium included),
 # and the HTTP API fuzzed against proto/openapi.yaml by schemathesis (tests/api_fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +20,11 @@ for cap in "${caps[@]}"; do
   DACRT_MAX_ISA=$cap ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600 -L engine \
     -R "$forced"
 done
+
+# The browser viewer's own tests (viewer/test: the data shaping and the charts, node's test runner; the build
+# above ran `npm ci` and bundled it into dacrt-server). Its tests in Chromium are among the pytest tests below.
+echo "== viewer: tsc, node --test =="
+(cd viewer && npx --no-install tsc --noEmit -p . && npm test --silent)
 
 # The Python client and `dacrt` command (client/python): set up .venv/ (scripts/lib/python_venv.sh), then ruff,
 # mypy --strict on the package and pytest against the dacrt-server and dacrt-render built above.

@@ -37,9 +37,12 @@ function finish(chart: SVGSVGElement | HTMLElement, name: string, label: string)
   return figure;
 }
 
+/** Narrow grouped charts (a phone) turn their job names to fit under the bars. */
+function narrow(options: ChartOptions): boolean { return options.grouped && options.width < 520; }
+
 function common(options: ChartOptions) {
-  return { width: options.width, height: 240, marginLeft: 64, marginRight: options.grouped ? 70 : 20, marginBottom: 36,
-           style: { fontSize: "12px" }, color: { legend: true } };
+  return { width: options.width, height: 240, marginLeft: 64, marginRight: options.grouped ? 90 : 20,
+           marginBottom: narrow(options) ? 52 : 36, style: { fontSize: "12px" }, color: { legend: true } };
 }
 
 /** Stacked bars of trace and shade time per bounce; grouped: one bar per job within each bounce. */
@@ -47,7 +50,7 @@ export function timeChart(rows: TimeRow[], options: ChartOptions): HTMLElement {
   const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
   const chart = Plot.plot({
     ...common(options),
-    x: { label: options.grouped ? null : "bounce" },
+    x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
     fx: { label: "bounce" },
     y: { label: "time (ms)", grid: true },
     color: { legend: true, domain: ["trace", "shade"], range: ["#4269d0", "#efb118"] },
@@ -64,7 +67,7 @@ export function raysChart(rows: RayRow[], options: ChartOptions): HTMLElement {
   const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
   const chart = Plot.plot({
     ...common(options),
-    x: { label: options.grouped ? null : "bounce" },
+    x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
     fx: { label: "bounce" },
     y: { label: "rays", grid: true, tickFormat: "s" },
     color: { legend: true, domain: ["camera", "secondary", "shadow", "refraction", "continuation"] },
@@ -86,7 +89,7 @@ export function testsChart(rows: TestRow[], options: ChartOptions): HTMLElement 
     height: options.grouped ? 340 : 220,
     fx: { label: "bounce" },
     fy: { label: null },
-    x: { label: null, axis: options.grouped ? "bottom" : null },
+    x: { label: null, axis: options.grouped ? "bottom" : null, tickRotate: narrow(options) ? -45 : 0 },
     y: { label: "tests", grid: true, tickFormat: "s" },
     color: { legend: true, domain: ["ray/box", "ray/triangle"], range: ["#3ca951", "#ff725c"] },
     marks: [
@@ -103,7 +106,8 @@ export function rateChart(rows: RateRow[], options: ChartOptions): HTMLElement {
   const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
   const chart = Plot.plot({
     ...common(options),
-    x: { label: options.grouped ? null : "bounce" },
+    marginTop: 30,
+    x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
     fx: { label: "bounce" },
     y: { label: "rays per second of trace time", grid: true, tickFormat: "s" },
     color: { legend: options.grouped },
@@ -124,7 +128,7 @@ export function accuracyChart(points: AccuracyPoint[], metric: "rmse" | "relativ
     ...common(options),
     height: 300,
     x: { label: "render time (s)", grid: true },
-    y: { label: metric === "rmse" ? "RMSE against the reference" : "relative MSE against the reference", type: "log", grid: true },
+    y: { label: metric === "rmse" ? "RMSE against the reference" : "relative MSE against the reference", type: "log", grid: true, tickFormat: "~g" },
     color: { legend: true },
     marks: [
       Plot.line(finite, { x: "seconds", y: metric, stroke: "method" }),

@@ -4,7 +4,7 @@ import { FINAL_STATES, api, type Job, type StatsReport } from "../api";
 import { accuracyOf, chartWidth, downloadButton, previewImage } from "./shared";
 import { rateChart, raysChart, testsChart, timeChart } from "../charts";
 import { clear, h, table } from "../dom";
-import { formatCount, formatMs, formatPercent, stateName } from "../format";
+import { formatCount, formatMs, stateName } from "../format";
 import type { JobFeed } from "../live";
 import { jobLabel, raysPerBounce, raysPerSecond, testsPerBounce, timePerBounce } from "../shape";
 import { progressText } from "./jobs";
@@ -81,7 +81,7 @@ export function jobView(root: HTMLElement, id: string, feed: JobFeed): () => voi
         effects(stats)),
       h("section", { class: "card charts", "aria-label": "statistics charts" },
         h("h2", {}, "Statistics per bounce"),
-        h("p", { class: "muted" }, `${stats.bounces.length} bounces; ${formatCount(stats.totals.rays, "rays")} in ${formatMs(stats.totals.total_ms)}; progress ${formatPercent(job.progress?.fraction)}`),
+        h("p", { class: "muted" }, `bounces 0 (camera rays) to ${stats.bounces.length - 1}; ${formatCount(stats.totals.rays, "rays")} in ${formatMs(stats.totals.total_ms)}`),
         h("div", { class: "chart-grid" },
           timeChart(timePerBounce(stats, group), { width, grouped: false }),
           raysChart(raysPerBounce(stats, group), { width, grouped: false }),
