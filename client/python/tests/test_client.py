@@ -90,6 +90,22 @@ def test_idempotency_key_returns_the_same_job(client: dacrt.Client) -> None:
     client.wait(first.id, progress=False)
 
 
+def test_a_reference_job_gives_the_error_against_its_image(client: dacrt.Client) -> None:
+    reference = client.wait(client.submit(tiny_job(method="ours", spp=2)).id, progress=False)
+    same = client.wait(client.submit(tiny_job(method="afra", spp=2, reference_job_id=reference.id)).id, progress=False)
+    assert same.spec is not None and same.spec.reference_job_id == reference.id
+    assert same.statistics is not None
+    error = same.statistics.vs_reference
+    assert error is not None and error.job_id == reference.id
+    assert (error.rmse, error.relative_mse, error.psnr_db) == (0.0, 0.0, float("inf"))  # afra = ours exactly
+    noisier = client.wait(client.submit(tiny_job(spp=1, seed=3, reference_job_id=reference.id)).id, progress=False)
+    assert noisier.statistics is not None and noisier.statistics.vs_reference is not None
+    assert noisier.statistics.vs_reference.rmse > 0
+    with pytest.raises(dacrt.BadRequestError) as caught:
+        client.submit(tiny_job(width=8, reference_job_id=reference.id))
+    assert caught.value.field == "referenceJobId" and "same size" in caught.value.message
+
+
 def test_jobs_lists_and_filters_in_pages(client: dacrt.Client) -> None:
     ids = [client.submit(tiny_job(name="paged", labels={"batch": "p1"}, seed=s)).id for s in range(3)]
     for job_id in ids:

@@ -257,6 +257,31 @@ def test_accuracy_vs_time_for_a_series_against_a_reference(page: Any, api: httpx
     shot(page, "6-accuracy")
 
 
+def test_a_running_job_is_cancelled_from_the_table_and_the_filters_narrow_it(page: Any, api: httpx.Client) -> None:
+    page.click("nav a[href='#/jobs']")
+    page.locator("#submit-form").wait_for()
+    # A job that runs for minutes: 2^28 paths of up to 32 bounces.
+    for field, value in {"width": "128", "height": "128", "spp": "16384", "bounces": "32"}.items():
+        page.fill(f"#field-{field}", value)
+    page.select_option("#field-method", "ours")
+    page.click("#submit-job")
+    page.locator("#form-done:has-text('submitted ours')").wait_for()
+    row = page.locator("#jobs-table tbody tr").first
+    job_id = row.get_attribute("data-job-id")
+    page.locator(f"tr[data-job-id='{job_id}'][data-state=JOB_STATE_RUNNING]").wait_for()
+    page.click(f"tr[data-job-id='{job_id}'] button.cancel")
+    page.locator(f"tr[data-job-id='{job_id}'][data-state=JOB_STATE_CANCELLED]").wait_for()
+    assert api.get(f"/v1/jobs/{job_id}").json()["state"] == "JOB_STATE_CANCELLED"
+    assert page.locator(f"tr[data-job-id='{job_id}'] button.cancel").count() == 0
+    page.select_option("#filter-state", "JOB_STATE_CANCELLED")
+    assert [r[0] for r in attrs(page, "#jobs-table tbody tr", "data-job-id")] == [job_id]
+    page.select_option("#filter-state", "")
+    page.select_option("#filter-method", "afra")
+    methods = {r[0] for r in attrs(page, "#jobs-table tbody tr", "data-method")}
+    assert methods == {"afra"}
+    page.select_option("#filter-method", "")
+
+
 def test_every_control_is_labelled_and_a_phone_width_window_does_not_scroll_sideways(page: Any) -> None:
     page.click("nav a[href='#/jobs']")
     page.locator("#jobs-table tbody tr").first.wait_for()

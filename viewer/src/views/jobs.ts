@@ -247,6 +247,10 @@ export function jobsView(root: HTMLElement, ctx: JobsContext): () => void {
                                                  try { ctx.feed.put(await api.cancel(job.id)); } catch (err) { message.textContent = (err as Error).message; }
                                                } }, "Cancel") : null));
     }));
+    if (jobs.length === 0) {
+      body.append(h("tr", {}, h("td", { colspan: 10, class: "muted" },
+        ctx.feed.jobs.size ? "No job matches the filters." : "No jobs yet: submit one with the form below.")));
+    }
     if (activeRow) {
       const row = body.querySelector(`tr[data-job-id="${activeRow}"]`);
       const again = [...(row?.querySelectorAll<HTMLElement>("input, a, button") ?? [])]
