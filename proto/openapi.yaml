@@ -381,7 +381,7 @@ paths:
       summary: An 8-bit sRGB PNG of the image through a view transform
       description: >-
         Without parameters, the preview the job wrote: the standard view transform (clamped, so radiance 1 is
-        white) at exposure 0. With view or exposure, made again from the job's EXR.
+        white) at exposure 0. With view, exposure or layer, made again from the job's EXR.
       parameters:
         - name: view
           in: query
@@ -393,6 +393,13 @@ paths:
           required: false
           schema: {type: number, minimum: -64, maximum: 64}
           description: stops the image is brightened by before the view transform
+        - name: layer
+          in: query
+          required: false
+          schema: {type: string, enum: [color, albedo, normal, depth]}
+          description: >-
+            color (the image), or an AOV layer of a job rendered with aovs true (400 naming layer otherwise):
+            albedo, normal ((n + 1) / 2) or depth (1 - 0.9 z / the farthest hit; no hit is black)
       responses:
         '200':
           description: the preview

@@ -196,13 +196,14 @@ grpc::Status GrpcRenderService::ListJobs(grpc::ServerContext* context, const v1:
 grpc::Status GrpcRenderService::GetImage(grpc::ServerContext* context, const v1::GetImageRequest* request,
                                          grpc::ServerWriter<v1::ImageChunk>* writer) {
   return answer_call(backend_, token_, *context, [&] {
-    if (!request->view().empty() || request->has_exposure()) {
+    if (!request->view().empty() || request->has_exposure() || !request->layer().empty()) {
       if (request->kind() != v1::OUTPUT_KIND_PREVIEW_PNG) {
-        throw ApiError(ErrorCode::invalid_argument, "view and exposure are for kind OUTPUT_KIND_PREVIEW_PNG only",
-                       request->view().empty() ? "exposure" : "view");
+        throw ApiError(ErrorCode::invalid_argument, "view, exposure and layer are for kind OUTPUT_KIND_PREVIEW_PNG only",
+                       !request->view().empty() ? "view" : request->has_exposure() ? "exposure" : "layer");
       }
       const OutputFile exr = backend_.output_file(request->job_id(), v1::OUTPUT_KIND_EXR);
-      return stream_bytes(preview_png_of(exr, request->view(), request->exposure()), "image/png", *context, *writer);
+      return stream_bytes(preview_png_of(exr, request->view(), request->exposure(), request->layer()), "image/png",
+                          *context, *writer);
     }
     return stream_file(backend_.output_file(request->job_id(), request->kind()), *context, *writer);
   });

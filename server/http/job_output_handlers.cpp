@@ -1,7 +1,8 @@
 // GET /v1/jobs/{id}/image.exr, /stats.json, /preview.png: the files the job wrote, streamed from disk in pieces
 // (an EXR of a large render is hundreds of megabytes) with their Content-Type and Content-Length.
 // preview.png?view=V&exposure=STOPS renders the preview again from the job's EXR with that view transform and
-// exposure; without them the stored preview (standard view, exposure 0) is sent.
+// exposure, and &layer=albedo|normal|depth from one of its AOV layers; without them the stored preview (standard
+// view, exposure 0) is sent.
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -42,14 +43,18 @@ double exposure_parameter(const std::string& text) {
 void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
                        v1::OutputKind kind) {
   if (kind == v1::OUTPUT_KIND_PREVIEW_PNG) {
-    check_query_parameters(request, {"view", "exposure"});
-    if (request.has_param("view") || request.has_param("exposure")) {
+    check_query_parameters(request, {"view", "exposure", "layer"});
+    if (request.has_param("view") || request.has_param("exposure") || request.has_param("layer")) {
       if (request.has_param("view") && request.get_param_value("view").empty()) {
         throw ApiError(ErrorCode::invalid_argument, "view: empty (standard, filmic or reinhard)", "view");
       }
+      if (request.has_param("layer") && request.get_param_value("layer").empty()) {
+        throw ApiError(ErrorCode::invalid_argument, "layer: empty (color, albedo, normal or depth)", "layer");
+      }
       const double exposure = request.has_param("exposure") ? exposure_parameter(request.get_param_value("exposure")) : 0.0;
       const OutputFile exr = context.backend.output_file(checked_job_id(request), v1::OUTPUT_KIND_EXR);
-      response.set_content(preview_png_of(exr, request.get_param_value("view"), exposure), "image/png");
+      response.set_content(preview_png_of(exr, request.get_param_value("view"), exposure, request.get_param_value("layer")),
+                           "image/png");
       return;
     }
   } else {

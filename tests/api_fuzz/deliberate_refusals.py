@@ -13,6 +13,7 @@ schema-valid and still be refused, rightly, with 400:
   and a camera pose must be a camera: eye != target, up neither zero nor parallel to the view (CameraPose's
   description says so; JSON Schema cannot compare two fields); and a `referenceJobId` must name a job of this
   server that has succeeded, with the same width and height (a document cannot list the jobs).
+- GET /v1/jobs/{id}/preview.png: an AOV `layer` exists only for a job rendered with aovs: true.
 
 Each filter below drops exactly that finding: the operation, the status, the error's code and its field. Any other
 finding, on these operations too, still fails the run (tests/api_fuzz/fuzz_http_api.sh).
@@ -39,6 +40,7 @@ DELIBERATE: list[tuple[str, str, set[str], str, str]] = [
     ("POST /v1/jobs", "invalid_argument", {"camera.pose.target"}, "must differ from camera.pose.eye", "eye == target"),
     ("POST /v1/jobs", "invalid_argument", {"camera.pose.up"}, "camera.pose.up", "up zero or along the view"),
     ("POST /v1/jobs", "invalid_argument", {"referenceJobId"}, "referenceJobId", "not a succeeded job of this size"),
+    ("GET /v1/jobs/{id}/preview.png", "invalid_argument", {"layer"}, "aovs: true", "an AOV layer of a job without"),
 ]
 
 

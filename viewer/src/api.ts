@@ -103,9 +103,15 @@ export const api = {
     (await request("/v1/jobs", { method: "POST", headers: { "Content-Type": "application/json" },
                                  body: JSON.stringify(job) })).json(),
   cancel: async (id: string): Promise<Job> => (await request(`/v1/jobs/${id}:cancel`, { method: "POST" })).json(),
+  requeue: async (id: string): Promise<Job> => (await request(`/v1/jobs/${id}:requeue`, { method: "POST" })).json(),
+  remove: async (id: string): Promise<void> => { await request(`/v1/jobs/${id}`, { method: "DELETE" }); },
   /** The preview PNG as an object URL (an <img src> could not send the token). */
-  preview: async (id: string, exposure = 0): Promise<Blob> =>
-    (await request(`/v1/jobs/${id}/preview.png${exposure ? `?exposure=${exposure}` : ""}`)).blob(),
+  preview: async (id: string, exposure = 0, layer = "color"): Promise<Blob> => {
+    const query = new URLSearchParams();
+    if (exposure) query.set("exposure", String(exposure));
+    if (layer !== "color") query.set("layer", layer);
+    return (await request(`/v1/jobs/${id}/preview.png${query.size ? `?${query}` : ""}`)).blob();
+  },
   upload: async (files: File[], paths: string[]): Promise<Scene> => {
     if (files.length === 1 && /\.(glb|zip)$/i.test(files[0].name)) {
       const type = /\.glb$/i.test(files[0].name) ? "model/gltf-binary" : "application/zip";

@@ -59,6 +59,12 @@ export class JobFeed {
     this.notify();
   }
 
+  /** A job the page just deleted. */
+  drop(id: string): void {
+    this.jobs.delete(id);
+    this.notify();
+  }
+
   private watchUnfinished(): void {
     const unfinished = [...this.jobs.values()].filter((j) => !FINAL_STATES.has(j.state) && !this.streams.has(j.id))
       .sort((a, b) => (a.createdAt ?? "").localeCompare(b.createdAt ?? ""));

@@ -214,6 +214,19 @@ def test_the_job_view_charts_carry_the_values_of_stats_json(page: Any, api: http
     assert page.locator("#exposure-value").inner_text() == "+2 stops"
 
 
+def test_the_aov_layers_of_a_job_rendered_with_them(page: Any, api: httpx.Client) -> None:
+    job = api.post("/v1/jobs", json={"sceneId": "cornell", "width": 48, "height": 36, "spp": 2, "aovs": True}).json()
+    page.evaluate(f"location.hash = '#/job/{job['id']}'")
+    page.locator("#layer").wait_for()  # the job view once the job has succeeded
+    for layer in ("albedo", "normal", "depth", "color"):
+        page.select_option("#layer", layer)
+        page.locator(f"figure.preview img[data-layer={layer}]").wait_for()
+        if layer == "normal":
+            shot(page, "4-job-normal-layer")
+    shown = page.eval_on_selector("figure.preview img", "img => img.naturalWidth")
+    assert shown == 48
+
+
 def test_the_comparison_of_afra_and_ours(page: Any, api: httpx.Client) -> None:
     ids = state["ids"]
     page.click("nav a[href='#/jobs']")
@@ -257,7 +270,7 @@ def test_accuracy_vs_time_for_a_series_against_a_reference(page: Any, api: httpx
     shot(page, "6-accuracy")
 
 
-def test_a_running_job_is_cancelled_from_the_table_and_the_filters_narrow_it(page: Any, api: httpx.Client) -> None:
+def test_cancel_requeue_and_delete_from_the_table_and_the_filters(page: Any, api: httpx.Client) -> None:
     page.click("nav a[href='#/jobs']")
     page.locator("#submit-form").wait_for()
     # A job that runs for minutes: 2^28 paths of up to 32 bounces.
@@ -280,6 +293,14 @@ def test_a_running_job_is_cancelled_from_the_table_and_the_filters_narrow_it(pag
     methods = {r[0] for r in attrs(page, "#jobs-table tbody tr", "data-method")}
     assert methods == {"afra"}
     page.select_option("#filter-method", "")
+    # Requeued, it runs again (its history kept); cancelled again, then deleted: gone from the table and the server.
+    page.click(f"tr[data-job-id='{job_id}'] button.requeue")
+    page.locator(f"tr[data-job-id='{job_id}'][data-state=JOB_STATE_RUNNING]").wait_for()
+    page.click(f"tr[data-job-id='{job_id}'] button.cancel")
+    page.locator(f"tr[data-job-id='{job_id}'][data-state=JOB_STATE_CANCELLED]").wait_for()
+    page.click(f"tr[data-job-id='{job_id}'] button.delete")
+    page.locator(f"tr[data-job-id='{job_id}']").wait_for(state="detached")
+    assert api.get(f"/v1/jobs/{job_id}").status_code == 404
 
 
 def test_every_control_is_labelled_and_a_phone_width_window_does_not_scroll_sideways(page: Any) -> None:

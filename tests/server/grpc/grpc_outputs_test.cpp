@@ -143,6 +143,33 @@ TEST_F(GrpcOutputs, PreviewWithViewAndExposureIsWhatHttpServesForTheSameQuery) {
   EXPECT_EQ(field, "exposure");
 }
 
+TEST_F(GrpcOutputs, PreviewOfAnAovLayerIsWhatHttpServesForTheSameLayer) {
+  for (const char* layer : {"albedo", "normal", "depth"}) {
+    auto context = call_context();
+    v1::GetImageRequest request;
+    request.set_job_id(job_id());
+    request.set_kind(v1::OUTPUT_KIND_PREVIEW_PNG);
+    request.set_layer(layer);
+    auto reader = stub().GetImage(context.get(), request);
+    std::string png;
+    for (v1::ImageChunk chunk; reader->Read(&chunk);) png.append(chunk.data());
+    ASSERT_TRUE(reader->Finish().ok()) << layer;
+    std::string http_type;
+    const std::string http_png = http_get("/v1/jobs/" + job_id() + "/preview.png?layer=" + layer, &http_type);
+    EXPECT_TRUE(png == http_png) << layer << ": " << png.size() << " bytes over gRPC, " << http_png.size();
+  }
+  auto context = call_context();
+  v1::GetImageRequest request;
+  request.set_job_id(job_id());
+  request.set_kind(v1::OUTPUT_KIND_EXR);
+  request.set_layer("normal");
+  auto reader = stub().GetImage(context.get(), request);
+  v1::ImageChunk chunk;
+  EXPECT_FALSE(reader->Read(&chunk));
+  EXPECT_EQ(reader->Finish().error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(trailing_metadata(*context, "dacrt-error-field"), "layer");
+}
+
 TEST_F(GrpcOutputs, StatisticsFileIsWhatHttpServesAndGetStatisticsAgrees) {
   const std::string stats = expect_same_as_http(v1::OUTPUT_KIND_STATS_JSON, "stats.json", "application/json");
   const nlohmann::json file = nlohmann::json::parse(stats);

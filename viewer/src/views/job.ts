@@ -60,12 +60,18 @@ export function jobView(root: HTMLElement, id: string, feed: JobFeed): () => voi
     const group = jobLabel(job);
     const exposure = h("input", { type: "range", id: "exposure", min: -6, max: 6, step: 0.5, value: 0 });
     const exposureText = h("output", { for: "exposure", id: "exposure-value" }, "+0 stops");
-    const image = await previewImage(job, 0);
-    exposure.addEventListener("change", async () => {
+    // The AOV layers of a job rendered with aovs: true (preview.png?layer=).
+    const layer = h("select", { id: "layer" }, ["color", "albedo", "normal", "depth"].map((l) => h("option", { value: l }, l)));
+    let image = await previewImage(job, 0);
+    const redraw = async () => {
       const stops = Number(exposure.value);
       exposureText.textContent = `${stops >= 0 ? "+" : ""}${stops} stops`;
-      image.replaceWith(await previewImage(job, stops, image));
-    });
+      const next = await previewImage(job, stops, image, layer.value);
+      image.replaceWith(next);
+      image = next;
+    };
+    exposure.addEventListener("change", () => void redraw());
+    layer.addEventListener("change", () => void redraw());
     const vs = job.statistics?.vsReference;
     clear(root,
       h("section", { class: "card" }, header,
@@ -73,6 +79,7 @@ export function jobView(root: HTMLElement, id: string, feed: JobFeed): () => voi
           h("figure", { class: "preview" }, image,
             h("figcaption", {}, `${job.spec.width}×${job.spec.height} px, ${job.spec.spp} spp, 8-bit sRGB preview`),
             h("div", { class: "exposure" }, h("label", { for: "exposure" }, "Exposure"), exposure, exposureText),
+            job.spec.aovs ? h("div", { class: "exposure" }, h("label", { for: "layer" }, "Layer"), layer) : null,
             downloadButton(`/v1/jobs/${job.id}/image.exr`, `${job.id}.exr`, "Download the EXR"),
             downloadButton(`/v1/jobs/${job.id}/stats.json`, `${job.id}.json`, "Download stats.json")),
           h("div", { class: "job-tables" }, parameters(job), timings(job, stats),

@@ -227,6 +227,13 @@ export function jobsView(root: HTMLElement, ctx: JobsContext): () => void {
                                    updateCompare();
                                  } });
       const cancellable = !FINAL_STATES.has(job.state) && job.state !== "JOB_STATE_CANCELLING";
+      const requeueable = job.state === "JOB_STATE_FAILED" || job.state === "JOB_STATE_CANCELLED";
+      const act = (label: string, className: string, call: () => Promise<void>) =>
+        h("button", { type: "button", class: className, "aria-label": `${label.toLowerCase()} ${jobLabel(job)}`,
+                      onclick: async (e: Event) => {
+                        (e.target as HTMLButtonElement).disabled = true;
+                        try { await call(); } catch (err) { message.textContent = (err as Error).message; }
+                      } }, label);
       return h("tr", { "data-job-id": job.id, "data-state": job.state, "data-method": job.spec.method ?? "",
                        "data-events": ctx.feed.events.get(job.id) ?? 0 },
         h("td", {}, check),
@@ -241,11 +248,16 @@ export function jobsView(root: HTMLElement, ctx: JobsContext): () => void {
         h("td", {}, `${job.spec.width}×${job.spec.height}`),
         h("td", {}, `${job.spec.spp}`),
         h("td", {}, jobTime(job)),
-        h("td", {}, cancellable ? h("button", { type: "button", class: "cancel", "aria-label": `cancel ${jobLabel(job)}`,
-                                               onclick: async (e: Event) => {
-                                                 (e.target as HTMLButtonElement).disabled = true;
-                                                 try { ctx.feed.put(await api.cancel(job.id)); } catch (err) { message.textContent = (err as Error).message; }
-                                               } }, "Cancel") : null));
+        h("td", { class: "actions" },
+          cancellable ? act("Cancel", "cancel", async () => ctx.feed.put(await api.cancel(job.id))) : null,
+          requeueable ? act("Requeue", "requeue", async () => ctx.feed.put(await api.requeue(job.id))) : null,
+          FINAL_STATES.has(job.state) ? act("Delete", "delete", async () => {
+            await api.remove(job.id);
+            const at = selected.indexOf(job.id);
+            if (at >= 0) selected.splice(at, 1);
+            updateCompare();
+            ctx.feed.drop(job.id);
+          }) : null));
     }));
     if (jobs.length === 0) {
       body.append(h("tr", {}, h("td", { colspan: 10, class: "muted" },

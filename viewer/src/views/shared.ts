@@ -11,11 +11,11 @@ export function chartWidth(root: HTMLElement): number {
 }
 
 /** The preview PNG of a job as an <img> (fetched with the token; an <img src> could not send it). */
-export async function previewImage(job: Job, exposure: number, previous?: HTMLImageElement): Promise<HTMLImageElement> {
-  const blob = await api.preview(job.id, exposure);
+export async function previewImage(job: Job, exposure: number, previous?: HTMLImageElement, layer = "color"): Promise<HTMLImageElement> {
+  const blob = await api.preview(job.id, exposure, layer);
   if (previous?.src.startsWith("blob:")) URL.revokeObjectURL(previous.src);
   const image = h("img", { src: URL.createObjectURL(blob), class: "pixelated", "data-job-id": job.id,
-                           alt: `the image of ${jobLabel(job)}${exposure ? ` at ${exposure} stops` : ""}`,
+                           alt: `the ${layer === "color" ? "image" : `${layer} layer`} of ${jobLabel(job)}${exposure ? ` at ${exposure} stops` : ""}`, "data-layer": layer,
                            width: job.spec.width, height: job.spec.height });
   await image.decode().catch(() => undefined);
   return image;

@@ -69,12 +69,14 @@ def _jobs_params(
     return params
 
 
-def _preview_params(view: str | None, exposure: float | None) -> dict[str, str]:
+def _preview_params(view: str | None, exposure: float | None, layer: str | None = None) -> dict[str, str]:
     params: dict[str, str] = {}
     if view is not None:
         params["view"] = view
     if exposure is not None:
         params["exposure"] = repr(float(exposure))
+    if layer is not None:
+        params["layer"] = layer
     return params
 
 
@@ -435,9 +437,12 @@ class Client(_Base):
         """Writes the job's EXR to ``path`` as the server sent it (written to a temporary name, then renamed)."""
         return _write_atomically(Path(path), self.image_bytes(job_id))
 
-    def preview(self, job_id: str, *, view: str | None = None, exposure: float | None = None) -> bytes:
-        """The PNG preview (``view`` standard | filmic | reinhard, ``exposure`` in stops: made again)."""
-        params = _preview_params(view, exposure)
+    def preview(
+        self, job_id: str, *, view: str | None = None, exposure: float | None = None, layer: str | None = None
+    ) -> bytes:
+        """The PNG preview (``view`` standard | filmic | reinhard, ``exposure`` in stops: made again; ``layer``
+        albedo | normal | depth: an AOV layer of a job rendered with ``aovs=True``)."""
+        params = _preview_params(view, exposure, layer)
         return self._request("GET", f"/v1/jobs/{_check_job_id(job_id)}/preview.png", params=params).content
 
     def statistics_json(self, job_id: str) -> bytes:
@@ -656,8 +661,10 @@ class AsyncClient(_Base):
     async def save_image(self, job_id: str, path: str | Path) -> Path:
         return _write_atomically(Path(path), await self.image_bytes(job_id))
 
-    async def preview(self, job_id: str, *, view: str | None = None, exposure: float | None = None) -> bytes:
-        params = _preview_params(view, exposure)
+    async def preview(
+        self, job_id: str, *, view: str | None = None, exposure: float | None = None, layer: str | None = None
+    ) -> bytes:
+        params = _preview_params(view, exposure, layer)
         response = await self._request("GET", f"/v1/jobs/{_check_job_id(job_id)}/preview.png", params=params)
         return response.content
 
