@@ -45,39 +45,56 @@ function common(options: ChartOptions) {
            marginBottom: narrow(options) ? 52 : 36, style: { fontSize: "12px" }, color: { legend: true } };
 }
 
-/** Stacked bars of trace and shade time per bounce; grouped: one bar per job within each bounce. */
-export function timeChart(rows: TimeRow[], options: ChartOptions): HTMLElement {
+interface BounceBars<T> {
+  name: string;         // data-chart
+  caption: string;
+  y: keyof T & string;  // the value each bar stands for
+  yLabel: string;
+  tickFormat?: string;  // "s": SI prefixes (counts)
+  fill: string;         // a channel name, or a colour
+  domain?: string[];
+  range?: string[];
+  legend?: boolean;
+  marginTop?: number;
+  title: (d: T) => string;
+  attrs: Attrs<T>;
+}
+
+/** Bars per bounce (stacked where `fill` is a channel); grouped: one bar per job within each bounce. */
+function bounceBars<T>(rows: T[], options: ChartOptions, c: BounceBars<T>): HTMLElement {
   const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
   const chart = Plot.plot({
     ...common(options),
+    ...(c.marginTop ? { marginTop: c.marginTop } : {}),
     x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
     fx: { label: "bounce" },
-    y: { label: "time (ms)", grid: true },
-    color: { legend: true, domain: ["trace", "shade"], range: ["#4269d0", "#efb118"] },
+    y: { label: c.yLabel, grid: true, tickFormat: c.tickFormat },
+    color: { legend: c.legend ?? true, domain: c.domain, range: c.range },
     marks: [
-      Plot.barY(rows, { ...x, y: "ms", fill: "part", title: (d: TimeRow) => `${d.group} bounce ${d.bounce}: ${d.part} ${formatMs(d.ms)}`,
-                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, part: d.part, ms: d.ms })) }),
+      Plot.barY(rows, { ...x, y: c.y, fill: c.fill, title: c.title, render: tagged(rows, c.attrs) }),
       Plot.ruleY([0]),
     ],
   });
-  return finish(chart, "time-per-bounce", "Time per bounce: trace and shade (ms)");
+  return finish(chart, c.name, c.caption);
+}
+
+/** Stacked bars of trace and shade time per bounce. */
+export function timeChart(rows: TimeRow[], options: ChartOptions): HTMLElement {
+  return bounceBars(rows, options, {
+    name: "time-per-bounce", caption: "Time per bounce: trace and shade (ms)", y: "ms", yLabel: "time (ms)",
+    fill: "part", domain: ["trace", "shade"], range: ["#4269d0", "#efb118"],
+    title: (d) => `${d.group} bounce ${d.bounce}: ${d.part} ${formatMs(d.ms)}`,
+    attrs: (d) => ({ group: d.group, bounce: d.bounce, part: d.part, ms: d.ms }),
+  });
 }
 
 export function raysChart(rows: RayRow[], options: ChartOptions): HTMLElement {
-  const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
-  const chart = Plot.plot({
-    ...common(options),
-    x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
-    fx: { label: "bounce" },
-    y: { label: "rays", grid: true, tickFormat: "s" },
-    color: { legend: true, domain: ["camera", "secondary", "shadow", "refraction", "continuation"] },
-    marks: [
-      Plot.barY(rows, { ...x, y: "rays", fill: "kind", title: (d: RayRow) => `${d.group} bounce ${d.bounce}: ${formatCount(d.rays)} ${d.kind} rays`,
-                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, kind: d.kind, rays: d.rays })) }),
-      Plot.ruleY([0]),
-    ],
+  return bounceBars(rows, options, {
+    name: "rays-per-bounce", caption: "Rays per bounce by kind", y: "rays", yLabel: "rays", tickFormat: "s",
+    fill: "kind", domain: ["camera", "secondary", "shadow", "refraction", "continuation"],
+    title: (d) => `${d.group} bounce ${d.bounce}: ${formatCount(d.rays)} ${d.kind} rays`,
+    attrs: (d) => ({ group: d.group, bounce: d.bounce, kind: d.kind, rays: d.rays }),
   });
-  return finish(chart, "rays-per-bounce", "Rays per bounce by kind");
 }
 
 export function testsChart(rows: TestRow[], options: ChartOptions): HTMLElement {
@@ -103,22 +120,13 @@ export function testsChart(rows: TestRow[], options: ChartOptions): HTMLElement 
 }
 
 export function rateChart(rows: RateRow[], options: ChartOptions): HTMLElement {
-  const x = options.grouped ? { fx: "bounce", x: "group" } : { x: "bounce" };
-  const chart = Plot.plot({
-    ...common(options),
+  return bounceBars(rows, options, {
+    name: "rays-per-second", caption: "Rays per second of trace time, per bounce", y: "raysPerSecond",
+    yLabel: "rays per second of trace time", tickFormat: "s", fill: options.grouped ? "group" : "#6cc5b0", legend: options.grouped,
     marginTop: 30,
-    x: { label: options.grouped ? null : "bounce", tickRotate: narrow(options) ? -45 : 0 },
-    fx: { label: "bounce" },
-    y: { label: "rays per second of trace time", grid: true, tickFormat: "s" },
-    color: { legend: options.grouped },
-    marks: [
-      Plot.barY(rows, { ...x, y: "raysPerSecond", fill: options.grouped ? "group" : "#6cc5b0",
-                        title: (d: RateRow) => `${d.group} bounce ${d.bounce}: ${formatCount(d.raysPerSecond, "rays/s")}`,
-                        render: tagged(rows, (d) => ({ group: d.group, bounce: d.bounce, "rays-per-second": d.raysPerSecond })) }),
-      Plot.ruleY([0]),
-    ],
+    title: (d) => `${d.group} bounce ${d.bounce}: ${formatCount(d.raysPerSecond, "rays/s")}`,
+    attrs: (d) => ({ group: d.group, bounce: d.bounce, "rays-per-second": d.raysPerSecond }),
   });
-  return finish(chart, "rays-per-second", "Rays per second of trace time, per bounce");
 }
 
 /** Error against the reference by render time, one line per method (log y). */
