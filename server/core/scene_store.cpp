@@ -136,6 +136,12 @@ TextureLimits SceneStore::texture_limits() const {
   return TextureLimits{limits_.max_texture_pixels, limits_.max_texture_bytes};
 }
 
+RenderSceneOptions SceneStore::scene_options() const {
+  RenderSceneOptions options;
+  options.textures = texture_limits();
+  return options;
+}
+
 UploadResult SceneStore::upload(std::vector<UploadedFile> files, const std::string& client_name) {
   if (!client_name.empty()) {
     if (const std::string problem = scene_name_problem(client_name); !problem.empty()) {
@@ -210,7 +216,7 @@ UploadResult SceneStore::upload(std::vector<UploadedFile> files, const std::stri
   const std::filesystem::path scene_file = staging.path() / scene_path;
   RenderScene scene;
   try {
-    scene = load_render_scene(scene_file.string(), {.textures = texture_limits()});
+    scene = load_render_scene(scene_file.string(), scene_options());
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
@@ -350,7 +356,7 @@ SceneForJob SceneStore::load(const std::string& id) {
     path = found->second.folder / file;
     found_folder = found->second.folder;
   }
-  RenderScene scene = load_render_scene(path.string(), {.textures = texture_limits()});
+  RenderScene scene = load_render_scene(path.string(), scene_options());
   scene.source = file;
   for (std::string& warning : scene.warnings) warning = without_folder(warning, found_folder);
   auto shared = std::make_shared<const RenderScene>(std::move(scene));

@@ -59,6 +59,8 @@ class SceneStore {
 
   void read_stored_scenes();
   TextureLimits texture_limits() const;
+  /// How uploaded scenes are loaded: this server's texture limits, static transforms.
+  RenderSceneOptions scene_options() const;
   std::shared_ptr<const RenderScene> cached(const std::string& id);  // with mutex_ held
   void remember(const std::string& id, std::shared_ptr<const RenderScene> scene);  // with mutex_ held
 
