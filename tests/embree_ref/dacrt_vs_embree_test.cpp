@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "embree_ref/embree_tracer.h"
+#include "scene/camera_pose.h"
+#include "scene/gltf_render_scene_loader.h"
 #include "scene/procedural_scenes.h"
 #include "scene/scene_source.h"
 #include "support/embree_isa.h"
@@ -65,6 +67,28 @@ TEST_P(DacrtVsEmbree, ScannedBunny) {
   const LoadedScene bunny = load_scene(dir + "/bunny.glb");
   const RayStream camera = camera_rays(bunny.camera.eye, bunny.camera.target, 320, 240, bunny.camera.vertical_fov_degrees);
   expect_agreement(bunny.mesh, camera, "bunny camera");
+}
+
+// The skinned, animated figure posed at three times of its walk (scene/gltf_animation.h, gltf_skins.h): every
+// frame is a new mesh that DACRT traces with no structure to rebuild, and its hits are Embree's; afra and ours
+// give the same hits bit for bit.
+TEST_P(DacrtVsEmbree, AnimatedBrainStemOnEveryFrame) {
+  const std::string dir = shared_scenes_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/scenes is absent: the animated figure test is skipped";
+  for (const double t : {0.0, 0.5, 1.25}) {
+    RenderSceneOptions options;
+    options.animation_time = t;
+    const RenderScene frame = load_render_scene(dir + "/animated/BrainStem/BrainStem.gltf", options);
+    const CameraPose camera = frame_bounds(frame.mesh.bounds());
+    // The framing camera zoomed in 2.5 x: the thin figure then covers a good share of the image.
+    const RayStream rays = camera_rays(camera.eye, camera.target, 160, 120, camera.vertical_fov_degrees / 2.5f);
+    expect_agreement(frame.mesh, rays, "BrainStem at t = " + std::to_string(t));
+    const HitStream afra = trace_with("afra", frame.mesh, rays, {}), ours = trace_with("ours", frame.mesh, rays, {});
+    for (size_t i = 0; i < rays.size(); ++i) {
+      ASSERT_EQ(afra.prim[i], ours.prim[i]) << "ray " << i << " at t = " << t;
+      ASSERT_EQ(afra.t[i], ours.t[i]) << "ray " << i << " at t = " << t;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, DacrtVsEmbree, ::testing::ValuesIn(kAllCpuIsas), embree_isa_name);
