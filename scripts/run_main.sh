@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 # The Python client and the `dacrt` command in .venv/ (.venv/bin/dacrt; README, "The Python client").
-bash scripts/lib/python_venv.sh -e './client/python[test]'
+bash scripts/lib/python_venv.sh -e './client/python[test,ray]'
 
 out=out/main-job
 mkdir -p "$out"

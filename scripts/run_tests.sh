@@ -20,10 +20,11 @@ for cap in "${caps[@]}"; do
     -R "$forced"
 done
 
-# The Python client and `dacrt` command (client/python): set up .venv/ (scripts/lib/python_venv.sh), then ruff,
-# mypy --strict on the package and pytest against the dacrt-server and dacrt-render built above.
+# The Python client and `dacrt` command (client/python): set up .venv/ (scripts/lib/python_venv.sh; the ray extra for
+# the dacrt.distributed tests), then ruff, mypy --strict on the package and pytest against the dacrt-server,
+# dacrt-render and dacrt-merge built above.
 echo "== client/python: ruff, mypy --strict, pytest =="
-bash scripts/lib/python_venv.sh -e './client/python[test]' -r scripts/requirements-api-fuzz.txt
+bash scripts/lib/python_venv.sh -e './client/python[test,ray]' -r scripts/requirements-api-fuzz.txt
 .venv/bin/ruff check --config client/python/pyproject.toml client/python
 .venv/bin/mypy --strict --config-file client/python/pyproject.toml client/python/src/dacrt
 DACRT_SERVER_EXE="$PWD/build/server/dacrt-server" DACRT_RENDER_EXE="$PWD/build/cli/dacrt-render" \

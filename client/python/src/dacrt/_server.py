@@ -24,24 +24,32 @@ def free_port() -> int:
         return int(sock.getsockname()[1])
 
 
-def find_server_binary(explicit: str | os.PathLike[str] | None = None) -> Path | None:
-    """``explicit``, else $DACRT_SERVER_EXE, else build/server/dacrt-server above the current folder or this
-    package's checkout, else dacrt-server on PATH."""
+def find_program(
+    name: str, build_folder: str, env_var: str, explicit: str | os.PathLike[str] | None = None
+) -> Path | None:
+    """``explicit``, else ``$env_var``, else build/``build_folder``/``name`` above the current folder or this
+    package's checkout, else ``name`` on PATH: the first that is an executable file."""
     candidates: list[Path] = []
     if explicit:
         candidates.append(Path(explicit))
-    if os.environ.get("DACRT_SERVER_EXE"):
-        candidates.append(Path(os.environ["DACRT_SERVER_EXE"]))
+    if os.environ.get(env_var):
+        candidates.append(Path(os.environ[env_var]))
     for start in (Path.cwd(), Path(__file__).resolve().parent):
         for folder in (start, *start.parents):
-            candidates.append(folder / "build" / "server" / "dacrt-server")
-    on_path = shutil.which("dacrt-server")
+            candidates.append(folder / "build" / build_folder / name)
+    on_path = shutil.which(name)
     if on_path:
         candidates.append(Path(on_path))
     for candidate in candidates:
         if candidate.is_file() and os.access(candidate, os.X_OK):
             return candidate.resolve()
     return None
+
+
+def find_server_binary(explicit: str | os.PathLike[str] | None = None) -> Path | None:
+    """``explicit``, else $DACRT_SERVER_EXE, else build/server/dacrt-server above the current folder or this
+    package's checkout, else dacrt-server on PATH."""
+    return find_program("dacrt-server", "server", "DACRT_SERVER_EXE", explicit)
 
 
 class LocalServer:

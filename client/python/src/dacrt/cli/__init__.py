@@ -169,22 +169,43 @@ def render(
     out: Annotated[Path | None, typer.Option("--out", help="Where to write the EXR (default: JOB_ID.exr).")] = None,
     stats: Annotated[Path | None, typer.Option(help="Where to write the statistics JSON.")] = None,
     preview: Annotated[Path | None, typer.Option(help="Where to write the PNG preview.")] = None,
+    ray: Annotated[
+        str | None,
+        typer.Option("--ray", help="Render on Ray instead of a server: auto (this machine's cluster, else a local "
+                     "one) or a cluster's address."),
+    ] = None,
+    tasks: Annotated[
+        int | None, typer.Option(min=1, help="With --ray: sample ranges, one task each (default: one per CPU).")
+    ] = None,
+    render_exe: Annotated[
+        str | None, typer.Option(help="With --ray: the dacrt-render every node runs (default: its PATH).")
+    ] = None,
     json_output: JsonFlag = False,
 ) -> None:
-    """Upload SCENE if it is a file, render it, show the progress and download the outputs."""
+    """Upload SCENE if it is a file, render it, show the progress and download the outputs (with --ray: render it
+    on a Ray cluster in sample ranges, merged exactly)."""
     settings = _settings(ctx)
     output = settings.output(json_output)
     if method is not None and method not in ("afra", "ours", "embree"):
         raise typer.BadParameter(f"{method!r}: one of afra, ours, embree", param_hint="--method")
+    job_spec = RenderJob(
+        scene_id=scene, width=width, height=height, spp=spp, bounces=bounces,
+        method=method,
+        seed=seed, environment=_environment(environment),
+        camera=Camera(index=camera) if camera is not None else None,
+        name=name, labels=_labels(label), priority=priority,
+    )  # fmt: skip
+    if ray is not None:
+        from ._ray import render_on_ray
+
+        server_only = {"--name": name, "--label": label, "--priority": priority, "--idempotency-key": idempotency_key}
+        render_on_ray(output, scene, job_spec, ray, tasks=tasks, out=out, stats=stats, preview=preview,
+                      render_exe=render_exe, server_only=server_only)  # fmt: skip
+        return
+    if tasks is not None or render_exe is not None:
+        raise typer.BadParameter("only with --ray", param_hint="--tasks" if tasks is not None else "--render-exe")
     with handled(), settings.client() as client:
-        scene_id = _scene_id(client, scene, output)
-        job_spec = RenderJob(
-            scene_id=scene_id, width=width, height=height, spp=spp, bounces=bounces,
-            method=method,
-            seed=seed, environment=_environment(environment),
-            camera=Camera(index=camera) if camera is not None else None,
-            name=name, labels=_labels(label), priority=priority,
-        )  # fmt: skip
+        job_spec.scene_id = _scene_id(client, scene, output)
         job = client.submit(job_spec, idempotency_key=idempotency_key)
         output.info(f"job {job.id} {job.state.short}")
         started = time.monotonic()

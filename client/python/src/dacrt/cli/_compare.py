@@ -10,7 +10,7 @@ import typer
 
 from .._client import Client
 from .._server import LocalServer, find_server_binary
-from ..compare import GateSettings, SceneSetError, load_baseline, load_scene_set, run_compare
+from ..compare import BaseRunner, GateSettings, SceneSetError, load_baseline, load_scene_set, run_compare
 from . import _settings, app
 from ._output import EXIT_GATE, EXIT_USAGE, fail, handled
 
@@ -41,6 +41,13 @@ def compare(
     ] = GateSettings.min_speedup,
     plots: Annotated[bool, typer.Option("--plots/--no-plots", help="Write the PNG and SVG plots.")] = True,
     json_output: Annotated[bool, typer.Option("--json", help="Print report.json on stdout.")] = False,
+    ray: Annotated[
+        str | None,
+        typer.Option("--ray", help="Run every job as a Ray task instead of on a server: auto or a cluster's address."),
+    ] = None,
+    render_exe: Annotated[
+        str | None, typer.Option(help="With --ray: the dacrt-render every node runs (default: its PATH).")
+    ] = None,
 ) -> None:
     """Render every scene of a scene set with every method; write report.json, report.md and plots; exit 3 when
     a gate fails."""
@@ -59,18 +66,29 @@ def compare(
         raise fail(str(error), EXIT_USAGE) from None
     if start_server is not None and settings.server is not None and ctx.find_root().params.get("server"):
         output.info("dacrt: --start-server given: not using --server")
+    if ray is not None and start_server is not None:
+        raise fail("--ray runs the jobs on Ray: not with --start-server", EXIT_USAGE)
+    if ray is None and render_exe is not None:
+        raise fail("--render-exe: only with --ray", EXIT_USAGE)
     with handled(), contextlib.ExitStack() as stack:
         url = settings.server
-        if start_server is not None:
+        runner: Client | BaseRunner
+        if ray is not None:
+            from ..distributed import RayRunner, TaskOptions, connected
+
+            output.info(stack.enter_context(connected(ray)).describe())
+            runner = RayRunner(TaskOptions(render_program=render_exe), log=output.info)
+        elif start_server is not None:
             binary = find_server_binary(start_server)
             if binary is None:
                 raise fail(f"--start-server {start_server}: not an executable dacrt-server", EXIT_USAGE)
             server = stack.enter_context(LocalServer(binary, extra_args=["--workers", "1"]))
             url = server.url
             output.info(f"started {binary} at {url}")
-        client = stack.enter_context(Client(url, token=settings.token, timeout=settings.timeout))
+        if ray is None:
+            runner = stack.enter_context(Client(url, token=settings.token, timeout=settings.timeout))
         result = run_compare(
-            client, scene_set, chosen, report, repeat=repeat, baseline=old, metric=time_metric, plots=plots,
+            runner, scene_set, chosen, report, repeat=repeat, baseline=old, metric=time_metric, plots=plots,
             gates=GateSettings(identical=gate_identical, counter_tolerance=counter_tolerance, min_speedup=min_speedup),
             log=output.info,
         )  # fmt: skip

@@ -14,13 +14,14 @@ from typing import Any
 from .._client import Client
 from .gates import FAILED, GateSettings, evaluate_gates, passed
 from .report import render_markdown, write_plots
-from .runner import REPORT_FORMAT, REPORT_SCHEMA_VERSION, run_scene_set
+from .runner import REPORT_FORMAT, REPORT_SCHEMA_VERSION, BaseRunner, run_scene_set
 from .sceneset import SceneSet, SceneSetError, load_scene_set
 
 __all__ = [
     "FAILED",
     "REPORT_FORMAT",
     "REPORT_SCHEMA_VERSION",
+    "BaseRunner",
     "GateSettings",
     "SceneSet",
     "SceneSetError",
@@ -55,7 +56,7 @@ def write_report(report: dict[str, Any], folder: Path, *, plots: bool = True) ->
 
 
 def run_compare(
-    client: Client,
+    client: Client | BaseRunner,
     scene_set: SceneSet,
     methods: Sequence[str],
     report_dir: Path,

@@ -54,41 +54,36 @@ def _median(values: Sequence[float]) -> float:
     return float(statistics.median(values)) if values else 0.0
 
 
-class Runner:
-    def __init__(self, client: Client, log: Callable[[str], None] = lambda _: None) -> None:
-        self.client = client
+class BaseRunner:
+    """Where a scene set's jobs run: ``scene_id`` and ``render`` (a job's record for the report, and its image);
+    ``run_entry`` and ``accuracy`` make an entry's part of the report from them. Runner: the render service;
+    dacrt.distributed.RayRunner: Ray tasks."""
+
+    def __init__(self, log: Callable[[str], None] = lambda _: None) -> None:
         self.log = log
-        self._scene_ids: dict[str, str] = {}
 
     def scene_id(self, entry: SceneEntry) -> str:
-        if entry.scene not in self._scene_ids:
-            if entry.is_file:
-                uploaded = self.client.upload_scene(entry.scene)
-                self._scene_ids[entry.scene] = uploaded.id
-            else:
-                self._scene_ids[entry.scene] = self.client.scene(entry.scene).id
-        return self._scene_ids[entry.scene]
+        raise NotImplementedError
 
     def render(self, entry: SceneEntry, method: str, spp: int | None = None) -> tuple[dict[str, Any], Image]:
-        """One job to its end: its record for the report, and its image."""
-        job = self.client.submit(entry.job(self.scene_id(entry), method, spp))
-        job = self.client.wait(job.id, progress=False)
-        if job.state is not JobState.SUCCEEDED:  # wait() raises for these; kept for clarity
-            raise RuntimeError(f"job {job.id} ended {job.state.short}")
-        report = self.client.statistics(job.id)
-        image = self.client.image(job.id)
-        timings = job.timings.model_dump() if job.timings else {}
-        summary = job.statistics
-        record: dict[str, Any] = {
-            "job_id": job.id,
-            "method": method,
-            "spec": job.spec.to_json_dict() if job.spec else {},
-            "timings": timings,
-            "counters": {name: int(getattr(report.totals, name)) for name in COUNTERS},
-            "rays_per_second": summary.rays_per_second if summary else 0.0,
-            "image_checksum": image.pixel_checksum(),
-        }
-        return record, image
+        raise NotImplementedError
+
+    def describe(self) -> dict[str, Any]:
+        """What the report adds about where the jobs ran (nothing for the service)."""
+        return {}
+
+    def start(self, entries: Sequence[SceneEntry], methods: Sequence[str], repeat: int) -> None:
+        """Called once before the entries run: a runner that can run jobs at once starts them here (the
+        service's queue is fed one job at a time)."""
+
+    @staticmethod
+    def planned_renders(entry: SceneEntry, methods: Sequence[str], repeat: int) -> list[tuple[str, int | None]]:
+        """(method, spp) of every render run_entry and accuracy ask for, in their order (spp None: the entry's)."""
+        renders: list[tuple[str, int | None]] = [(m, None) for _ in range(repeat) for m in methods]
+        if entry.reference_spp:
+            renders.append(("afra" if "afra" in methods else methods[0], entry.reference_spp))
+            renders += [(m, spp) for m in methods for spp in entry.accuracy_spp]
+        return renders
 
     def run_entry(self, entry: SceneEntry, methods: Sequence[str], repeat: int, metric: str) -> dict[str, Any]:
         runs: dict[str, list[dict[str, Any]]] = {m: [] for m in methods}
@@ -156,6 +151,45 @@ class Runner:
                 "reference_job_id": ref_record["job_id"], "series": series}  # fmt: skip
 
 
+class Runner(BaseRunner):
+    """The scene set's jobs on a render service, through its Client."""
+
+    def __init__(self, client: Client, log: Callable[[str], None] = lambda _: None) -> None:
+        super().__init__(log)
+        self.client = client
+        self._scene_ids: dict[str, str] = {}
+
+    def scene_id(self, entry: SceneEntry) -> str:
+        if entry.scene not in self._scene_ids:
+            if entry.is_file:
+                uploaded = self.client.upload_scene(entry.scene)
+                self._scene_ids[entry.scene] = uploaded.id
+            else:
+                self._scene_ids[entry.scene] = self.client.scene(entry.scene).id
+        return self._scene_ids[entry.scene]
+
+    def render(self, entry: SceneEntry, method: str, spp: int | None = None) -> tuple[dict[str, Any], Image]:
+        """One job to its end: its record for the report, and its image."""
+        job = self.client.submit(entry.job(self.scene_id(entry), method, spp))
+        job = self.client.wait(job.id, progress=False)
+        if job.state is not JobState.SUCCEEDED:  # wait() raises for these; kept for clarity
+            raise RuntimeError(f"job {job.id} ended {job.state.short}")
+        report = self.client.statistics(job.id)
+        image = self.client.image(job.id)
+        timings = job.timings.model_dump() if job.timings else {}
+        summary = job.statistics
+        record: dict[str, Any] = {
+            "job_id": job.id,
+            "method": method,
+            "spec": job.spec.to_json_dict() if job.spec else {},
+            "timings": timings,
+            "counters": {name: int(getattr(report.totals, name)) for name in COUNTERS},
+            "rays_per_second": summary.rays_per_second if summary else 0.0,
+            "image_checksum": image.pixel_checksum(),
+        }
+        return record, image
+
+
 def _speedups(runs: dict[str, list[dict[str, Any]]], metric: str) -> dict[str, Any]:
     """ours against each other method: other time / ours time (above 1: ours is faster), per repeat and median."""
     out: dict[str, Any] = {}
@@ -192,7 +226,7 @@ def _agreement(summary: dict[str, Any], images: dict[str, Image]) -> dict[str, A
 
 
 def run_scene_set(
-    client: Client,
+    client: Client | BaseRunner,
     scene_set: SceneSet,
     methods: Sequence[str],
     *,
@@ -201,9 +235,10 @@ def run_scene_set(
     log: Callable[[str], None] = lambda _: None,
 ) -> dict[str, Any]:
     """Renders every entry with every method and answers the report (gates are added by evaluate_gates)."""
-    runner = Runner(client, log)
+    runner = client if isinstance(client, BaseRunner) else Runner(client, log)
     scenes: list[dict[str, Any]] = []
     skipped: list[dict[str, str]] = []
+    present: list[SceneEntry] = []
     for entry in scene_set.entries:
         if entry.is_file and not Path(entry.scene).is_file():
             if entry.optional:
@@ -211,6 +246,9 @@ def run_scene_set(
                 log(f"{entry.name}: skipped ({entry.scene} is absent)")
                 continue
             raise FileNotFoundError(f"scene {entry.name}: {entry.scene}: no such file")
+        present.append(entry)
+    runner.start(present, methods, repeat)
+    for entry in present:
         scenes.append(runner.run_entry(entry, methods, repeat, metric))
     return {
         "format": REPORT_FORMAT,
@@ -224,4 +262,5 @@ def run_scene_set(
         "time_metric": metric,
         "scenes": scenes,
         "skipped": skipped,
+        **runner.describe(),
     }

@@ -1,0 +1,59 @@
+"""`dacrt render --ray`: the render's sample ranges as Ray tasks, one progress bar over all samples, and the
+same files a render on the server writes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import typer
+from tqdm import tqdm
+
+from ..models import RenderJob
+from ._output import EXIT_INTERRUPTED, Output, handled
+
+
+def render_on_ray(
+    output: Output,
+    scene: str,
+    job: RenderJob,
+    address: str,
+    *,
+    tasks: int | None,
+    out: Path | None,
+    stats: Path | None,
+    preview: Path | None,
+    render_exe: str | None,
+    server_only: dict[str, Any],
+) -> None:
+    from ..distributed import DEFAULT_SPP, PartTiming, TaskOptions, connected, render
+
+    for option, value in server_only.items():
+        if value:
+            raise typer.BadParameter("a render service's option: not with --ray", param_hint=option)
+    target = out if out is not None else Path(f"{Path(scene).stem}.exr")
+    with handled(), connected(address) as cluster:
+        output.info(cluster.describe())
+        total = job.spp if job.spp is not None else DEFAULT_SPP
+        bar = tqdm(total=total, unit="spp", desc="render", disable=not output.progress, dynamic_ncols=True)
+
+        def arrived(part: PartTiming) -> None:
+            bar.update(part.samples)
+
+        try:
+            with bar:
+                done = render(scene, job, target, tasks=tasks, stats=stats, preview=preview,
+                              options=TaskOptions(render_program=render_exe), on_part=arrived)  # fmt: skip
+        except KeyboardInterrupt:
+            output.info("dacrt: interrupted: the render's tasks were cancelled")
+            raise typer.Exit(EXIT_INTERRUPTED) from None
+    for warning in done.statistics.get("warnings", []):
+        output.info(f"warning: {warning}")
+    if output.json:
+        output.data({"render": done.to_json_dict(), "files": {k: str(v) for k, v in done.files.items()}})
+        return
+    nodes = ", ".join(node.hostname for node in done.nodes)
+    output.info(f"rendered {done.scene}: {done.spp} spp in {len(done.parts)} tasks on {len(done.nodes)} node(s) "
+                f"({nodes}) in {done.wall_seconds:.1f} s, merged in {done.merge_seconds:.2f} s")  # fmt: skip
+    for kind, path in done.files.items():
+        typer.echo(f"{kind}: {path}")
