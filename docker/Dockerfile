@@ -3,25 +3,32 @@
 #   docker run --rm -p 8080:8080 -p 50051:50051 -v dacrt-data:/data dacrt-server
 # (podman: podman build --format docker ..., or the OCI format drops the HEALTHCHECK.)
 # The build stage runs the same commands as CI and the README (scripts/build.sh installs the Debian 12 packages
-# with scripts/install_dependencies.sh, then builds the two programs; with RUN_TESTS=1 scripts/run_tests.sh
-# builds everything and runs the suite); the runtime stage holds only the two programs and the shared libraries
+# with scripts/install_dependencies.sh, then builds the three programs; with RUN_TESTS=1 scripts/run_tests.sh
+# builds everything and runs the suite); the runtime stage holds only the programs and the shared libraries
 # they load (scripts/install_runtime_dependencies.sh, whose list tests/server/runtime_dependencies_test.sh checks
-# against the built binaries). scripts/test_docker_image.sh builds this image and starts its runtime stage.
+# against the built binaries), and the Python client with Ray in /opt/dacrt (the `dacrt` command, `ray start`),
+# so that the same image is a KubeRay head or worker (docker/kubernetes/; KubeRay's probes need wget).
+# scripts/test_docker_image.sh builds this image and starts its runtime stage.
 
 FROM debian:12 AS build
 ARG RUN_TESTS=0
 WORKDIR /src
 COPY . .
 RUN rm -rf build build-* \
- && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; else bash scripts/build.sh dacrt-server dacrt-render; fi
+ && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; else bash scripts/build.sh dacrt-server dacrt-render dacrt-merge; fi
 
 FROM debian:12-slim AS runtime
 COPY scripts/install_runtime_dependencies.sh /tmp/scripts/
 COPY scripts/lib/ /tmp/scripts/lib/
-RUN bash /tmp/scripts/install_runtime_dependencies.sh && rm -rf /var/lib/apt/lists/* /tmp/scripts \
+COPY client/python/ /tmp/client/
+RUN bash /tmp/scripts/install_runtime_dependencies.sh \
+ && apt-get install -y --no-install-recommends python3 python3-venv wget \
+ && python3 -m venv /opt/dacrt && /opt/dacrt/bin/pip install --no-cache-dir '/tmp/client[ray-cluster]' \
+ && rm -rf /var/lib/apt/lists/* /tmp/scripts /tmp/client \
  && useradd --system --uid 10001 --user-group --home-dir /data --shell /usr/sbin/nologin dacrt \
  && mkdir -p /data && chown dacrt:dacrt /data
-COPY --from=build /src/build/server/dacrt-server /src/build/cli/dacrt-render /usr/local/bin/
+ENV PATH=/opt/dacrt/bin:$PATH
+COPY --from=build /src/build/server/dacrt-server /src/build/cli/dacrt-render /src/build/cli/dacrt-merge /usr/local/bin/
 USER dacrt
 WORKDIR /data
 VOLUME ["/data"]

@@ -297,6 +297,13 @@ in_image dacrt-render --help > "$work/render-help.txt" 2>&1 || { cat "$work/rend
 grep -q -- '--spp' "$work/render-help.txt" || { cat "$work/render-help.txt" >&2; fail "dacrt-render --help printed no --spp"; }
 echo "dacrt-render --help: $(wc -l < "$work/render-help.txt") lines"
 
+step "dacrt-merge, the dacrt command and Ray in the image (a KubeRay head or worker: docker/kubernetes/)"
+in_image dacrt-merge --help > "$work/merge-help.txt" 2>&1 || { cat "$work/merge-help.txt" >&2; fail "dacrt-merge --help failed"; }
+in_image dacrt render --help > "$work/dacrt-help.txt" 2>&1 || { cat "$work/dacrt-help.txt" >&2; fail "dacrt render --help failed"; }
+grep -q -- '--ray' "$work/dacrt-help.txt" || { cat "$work/dacrt-help.txt" >&2; fail "dacrt render --help printed no --ray"; }
+in_image python3 -c 'import ray, dacrt.distributed; print("ray", ray.__version__)' || fail "ray or dacrt.distributed does not import"
+in_image wget --version > /dev/null || fail "no wget (KubeRay's probes run it)"
+
 # ---------------------------------------------------------------------------------------------------------------
 step "start the ENTRYPOINT as $user"
 # A network namespace of its own, loopback up: the ENTRYPOINT's 0.0.0.0:8080 and :50051 are free whatever runs here.

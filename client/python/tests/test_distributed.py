@@ -95,7 +95,7 @@ def test_sample_ranges_cover_the_job_once() -> None:
     assert distributed.sample_ranges(16, 8) == [(2 * i, 2) for i in range(8)]
     ranges = distributed.sample_ranges(10, 4)
     assert ranges == [(0, 3), (3, 3), (6, 2), (8, 2)]
-    with pytest.raises(ValueError, match="--tasks 9: between 1 and the job's 8"):
+    with pytest.raises(ValueError, match=r"--tasks 9: between 1 and the job's 8"):
         distributed.sample_ranges(8, 9)
 
 
@@ -104,14 +104,15 @@ def test_scene_package_carries_a_gltf_with_its_files(tmp_path: Path) -> None:
     package = distributed.package_scene(tmp_path / "quad" / "scene.gltf")
     assert package.main == "scene.gltf" and set(package.files) == {"scene.gltf", "data/quad.bin"}  # png is absent
     assert distributed.package_scene("cornell").builtin
-    with pytest.raises(distributed.SceneError, match="nowhere.glb: no such file"):
+    with pytest.raises(distributed.SceneError, match=r"nowhere\.glb: no such file"):
         distributed.package_scene(tmp_path / "nowhere.glb")
 
 
 def test_render_arguments_name_every_setting() -> None:
     job = dacrt.RenderJob(
         scene_id="x", width=8, spp=4, seed=3, threads=None, aovs=True,
-        camera=dacrt.Camera(pose=dacrt.CameraPose(eye=dacrt.Vec3(x=0, y=1, z=3), target=dacrt.Vec3(), fov_y_degrees=40)),
+        camera=dacrt.Camera(pose=dacrt.CameraPose(eye=dacrt.Vec3(x=0, y=1, z=3), target=dacrt.Vec3(),
+                                                  fov_y_degrees=40)),
         environment=dacrt.Environment(radiance=dacrt.Radiance(x=1, y=0.5, z=0)),
     )  # fmt: skip
     assert distributed.render_arguments(job, threads=2) == [
@@ -138,7 +139,7 @@ def test_cornell_in_8_tasks_equals_the_local_render(
     merged = dacrt.read_exr(tmp_path / "merged.exr").attributes
     assert (merged["dacrt/sampleBegin"], merged["dacrt/sampleCount"], merged["dacrt/spp"]) == (0, 16, 16)
     statistics = json.loads((tmp_path / "merged.json").read_text())
-    assert (statistics["sample_begin"], statistics["sample_count"]) == (0, 16)
+    assert (statistics["job"]["sample_begin"], statistics["job"]["sample_count"]) == (0, 16)
     assert statistics["totals"]["primary_rays"] == 64 * 64 * 16
 
 
@@ -163,23 +164,23 @@ def test_a_killed_worker_node_loses_nothing(
     cluster: Any, merge_binary: Path, render_binary: Path, options: TaskOptions, tmp_path: Path
 ) -> None:
     """A third worker joins; when the first part arrives (the other seven tasks queued or running on all three
-    nodes) it is killed. Ray runs its tasks again elsewhere: the image is still the local render's."""
+    nodes) it is killed. Ray runs its tasks again elsewhere: the image is still the local render's, and no part
+    comes from the dead node but those it had finished before it died."""
+    import time
+
     victim = cluster.add_node(**NODE)
     cluster.wait_for_nodes()
-    victim_id = victim.node_id
-    arrived_after_kill: list[str] = []
+    killed_at: list[float] = []
 
     def on_part(part: distributed.PartTiming) -> None:
-        if any(n["NodeID"] == victim_id and n["Alive"] for n in ray.nodes()):
+        if not killed_at:
             cluster.remove_node(victim, allow_graceful=False)
-        else:
-            arrived_after_kill.append(part.node.node_id)
+            killed_at.append(time.time())
 
     job = {**JOB, "spp": 32}  # 4 samples per task: each task runs long enough to be caught by the kill
     done = _render("cornell", job, tmp_path / "merged.exr", options, on_part=on_part)
-    assert not any(n["NodeID"] == victim_id and n["Alive"] for n in ray.nodes())
-    assert victim_id not in arrived_after_kill and len(arrived_after_kill) == 7
-    assert len(done.parts) == 8
+    assert killed_at and len(done.parts) == 8
+    assert all(p.process_ended_at < killed_at[0] for p in done.parts if p.node.node_id == victim.node_id)
     assert_same_image(tmp_path / "merged.exr", _local_render(render_binary, "cornell", job, tmp_path / "local.exr"))
 
 
@@ -191,7 +192,7 @@ def test_a_scene_that_fails_to_load_ends_the_job_with_the_loaders_message(
     local = subprocess.run([str(render_binary), str(broken), "--out", str(tmp_path / "x.exr")], capture_output=True,
                            text=True, timeout=60)  # fmt: skip
     assert local.returncode != 0
-    loader_message = local.stderr.strip().splitlines()[-1]
+    loader_message = local.stderr.strip().splitlines()[-1].split("broken.glb: ", 1)[1]  # after the file's path
     with pytest.raises(distributed.DistributedError) as caught:
         _render(broken, JOB, tmp_path / "never.exr", options)
     message = str(caught.value)
@@ -213,8 +214,8 @@ def test_a_merge_of_mismatched_parts_is_refused(merge_binary: Path, render_binar
         return out, stats
 
     a, a_stats = part("a", 0, 2, 7)
-    b, b_stats = part("b", 2, 2, 8)  # another seed: another job
-    c, c_stats = part("c", 1, 3, 7)  # overlaps a
+    b, _ = part("b", 2, 2, 8)  # another seed: another job
+    c, _ = part("c", 1, 3, 7)  # overlaps a
     d, d_stats = part("d", 2, 2, 7)
     with pytest.raises(distributed.MergeError, match="seed"):
         distributed.merge_parts([a, b], tmp_path / "ab.exr")
@@ -279,10 +280,17 @@ def test_compare_on_ray_reports_what_the_server_run_reports(
     a = json.loads((tmp_path / "local" / "report.json").read_text())
     b = json.loads((tmp_path / "ray" / "report.json").read_text())
 
+    # The same fields, but for the service's own in each job's spec (clientToken, priority, defaults it fills in),
+    # plus where the jobs ran.
     extra = _keys(b) - _keys(a)
     assert all(k.startswith(".ray") or ".node" in k for k in extra), sorted(extra)
-    missing = _keys(a) - _keys(b)
+    missing = {k for k in _keys(a) - _keys(b) if ".spec." not in k}
     assert not missing, sorted(missing)
+    job_fields = ("width", "height", "spp", "bounces", "method", "seed")
+    for sa, sb in zip(a["scenes"], b["scenes"], strict=True):
+        ra, rb = sa["runs"]["ours"][0]["spec"], sb["runs"]["ours"][0]["spec"]
+        assert {k: rb[k] for k in job_fields} == {k: ra[k] for k in job_fields}
+    assert b["scenes"][0]["scene_id"] == "cornell" and b["scenes"][1]["scene_id"].startswith("sha256:")
     assert [s["name"] for s in b["scenes"]] == ["cornell", "quad"] and b["skipped"] == a["skipped"]
     assert b["passed"] and [g["status"] for g in b["gates"]] == [g["status"] for g in a["gates"]]
     # The same jobs give the same images, whichever node or thread count ran them.

@@ -22,11 +22,15 @@ _Key = tuple[str, str, int | None]
 
 
 def job_record(task: Submitted, result: TaskResult, method: str, spec: dict[str, Any]) -> tuple[dict[str, Any], Image]:
-    """The report's record of one job run as a task: the same fields as the service's (timings from
-    dacrt-render's statistics; queued_ms from submission to the task's start, load_ms the dacrt-render process's
-    time outside render(): start, load and write), plus the node."""
-    totals = json.loads(result.stats)["totals"]
+    """The report's record of one job run as a task: the same fields as the service's (the spec with what
+    dacrt-render filled in; timings from its statistics, queued_ms from submission to the task's start, load_ms
+    the dacrt-render process's time outside render(): start, load and write), plus the node."""
+    statistics = json.loads(result.stats)
+    totals, rendered = statistics["totals"], statistics["job"]
     image = read_exr(result.exr)
+    # The job as dacrt-render ran it (defaults filled in, as the service echoes its spec; sceneId as scene_id()).
+    spec = {**spec, **{key: rendered[key] for key in ("width", "height", "spp", "bounces", "method", "threads", "aovs")},
+            "seed": str(rendered["seed"])}
     process_ms = (result.process_ended_at - result.process_started_at) * 1000.0
     timings = {
         "queued_ms": max(0.0, (result.started_at - task.submitted_at) * 1000.0),
@@ -81,16 +85,19 @@ class RayRunner(BaseRunner):
         self.log(f"{count} jobs submitted to {self._cluster.describe()}")
 
     def scene_id(self, entry: SceneEntry) -> str:
-        """The scene's hash as dacrt-render wrote it (dacrt/sceneHash), once a job of the entry has run."""
+        """A built-in scene's name (as the service's id); a file's hash as dacrt-render wrote it (dacrt/sceneHash)
+        once a job of the entry has run."""
         return self._scene_hashes.get(entry.scene, entry.scene)
 
     def render(self, entry: SceneEntry, method: str, spp: int | None = None) -> tuple[dict[str, Any], Image]:
         queue = self._queued.get((entry.name, method, spp))
         task = queue.popleft() if queue else self._submit(entry, method, spp)
         result = resolve(task, self.options.max_retries)
-        spec = entry.job(entry.scene if not entry.is_file else entry.name, method, spp).to_json_dict()
+        spec = entry.job(self.scene_id(entry), method, spp).to_json_dict()
         record, image = job_record(task, result, method, spec)
-        self._scene_hashes.setdefault(entry.scene, str(image.attributes.get("dacrt/sceneHash", entry.scene)))
+        if entry.is_file:
+            self._scene_hashes.setdefault(entry.scene, str(image.attributes.get("dacrt/sceneHash", entry.scene)))
+            record["spec"]["sceneId"] = self._scene_hashes[entry.scene]
         self._nodes.setdefault(result.node.node_id, result.node)
         self.log(f"{entry.name}: {method} at {spp or 'the entry'} spp on {result.node.describe()}")
         return record, image

@@ -50,7 +50,7 @@ def merge_parts(
         command += ["--preview", str(preview)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
-        lines = [line.strip() for line in done.stderr.splitlines() if line.strip()]
-        message = lines[-1] if lines else f"exited with status {done.returncode}"
+        lines = [line.strip() for line in done.stderr.splitlines() if line.strip().startswith(f"{MERGE_PROGRAM}:")]
+        message = lines[0].removeprefix(f"{MERGE_PROGRAM}:").strip() if lines else done.stderr.strip()
         raise MergeError(f"{MERGE_PROGRAM} refused the parts: {message}" if done.returncode == 2
                          else f"{MERGE_PROGRAM} failed (status {done.returncode}): {message}")  # fmt: skip
