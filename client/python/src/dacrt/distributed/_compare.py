@@ -29,8 +29,8 @@ def job_record(task: Submitted, result: TaskResult, method: str, spec: dict[str,
     totals, rendered = statistics["totals"], statistics["job"]
     image = read_exr(result.exr)
     # The job as dacrt-render ran it (defaults filled in, as the service echoes its spec; sceneId as scene_id()).
-    spec = {**spec, **{key: rendered[key] for key in ("width", "height", "spp", "bounces", "method", "threads", "aovs")},
-            "seed": str(rendered["seed"])}
+    filled = ("width", "height", "spp", "bounces", "method", "threads", "aovs")
+    spec = {**spec, **{key: rendered[key] for key in filled}, "seed": str(rendered["seed"])}
     process_ms = (result.process_ended_at - result.process_started_at) * 1000.0
     timings = {
         "queued_ms": max(0.0, (result.started_at - task.submitted_at) * 1000.0),
