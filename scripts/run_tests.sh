@@ -24,7 +24,8 @@ done
 # the dacrt.distributed tests), then ruff, mypy --strict on the package and pytest against the dacrt-server,
 # dacrt-render and dacrt-merge built above.
 echo "== client/python: ruff, mypy --strict, pytest =="
-bash scripts/lib/python_venv.sh -e './client/python[test,ray]' -r scripts/requirements-api-fuzz.txt
+bash scripts/lib/python_venv.sh -e './client/python[test,ray]' -r scripts/requirements-api-fuzz.txt \
+  -r scripts/requirements-kubernetes.txt
 .venv/bin/ruff check --config client/python/pyproject.toml client/python
 .venv/bin/mypy --strict --config-file client/python/pyproject.toml client/python/src/dacrt
 DACRT_SERVER_EXE="$PWD/build/server/dacrt-server" DACRT_RENDER_EXE="$PWD/build/cli/dacrt-render" \
