@@ -7,9 +7,10 @@ machine with no cluster) against one dacrt-render process, and what each task co
 Runs, in order: dacrt-render alone with every CPU (--threads 0) and with one thread; then on Ray, for each
 --tasks value, the same job cut into that many sample ranges of one CPU each; then a tiny job (the built-in
 Cornell box, 32 x 32 x 8 spp, 8 tasks) whose time is nearly all overhead. Every image is checked against the
-single process's (within 1e-6 relative per pixel). Per task: scheduling and start (submitted until the task
-runs), scene write and process start, the dacrt-render process outside render() (load, build, write), and the
-part's trip back to the driver; per render: ray.put of the scene and the merge."""
+single process's (the largest relative difference is printed). Per task: scheduling and start (submitted until
+the task runs: the first task's, and the median, which includes waiting for a CPU), scene write and process
+start, the dacrt-render process outside render() (load, build, write), and the part's trip back to the driver;
+per render: ray.put of the scene and the merge."""
 
 from __future__ import annotations
 
@@ -57,7 +58,9 @@ def _overheads(done: distributed.DistributedRender) -> dict[str, float]:
 
     parts = done.parts
     return {
-        "scheduling_and_start_ms": median_ms([p.started_at - p.submitted_at for p in parts]),
+        # The first task to start: scheduling and a worker's start, no queueing behind other tasks.
+        "first_start_ms": 1000.0 * min(p.started_at - p.submitted_at for p in parts),
+        "scheduling_and_start_ms": median_ms([p.started_at - p.submitted_at for p in parts]),  # queueing included
         "scene_write_and_spawn_ms": median_ms([p.process_started_at - p.started_at for p in parts]),
         "process_outside_render_ms": median_ms(
             [p.process_ended_at - p.process_started_at - p.render_ms / 1000 for p in parts]
