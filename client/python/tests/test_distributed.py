@@ -20,6 +20,7 @@ import dacrt
 from dacrt.cli import app
 
 from .scenes import write_quad_gltf
+from .test_compare import SCENE_SET
 
 # Every Ray process of these tests binds to and talks to 127.0.0.1 only: Ray's single-machine mode (its default on
 # macOS and Windows), read when ray is imported and inherited by the nodes it starts.
@@ -227,32 +228,6 @@ def test_a_merge_of_mismatched_parts_is_refused(merge_binary: Path, render_binar
     assert_same_image(tmp_path / "ad.exr", _local_render(render_binary, "cornell",
                                                           {**JOB, "width": 16, "height": 16, "spp": 4},
                                                           tmp_path / "full.exr"))  # fmt: skip
-
-
-SCENE_SET = """
-[defaults]
-width = 24
-height = 16
-spp = 2
-bounces = 2
-
-[[scenes]]
-name = "cornell"
-scene = "cornell"
-reference_spp = 8
-accuracy_spp = [1, 2]
-
-[[scenes]]
-name = "quad"
-scene = "quad/scene.gltf"
-environment = 0.5
-camera = { eye = [0, 0, 3], target = [0, 0, 0], fov = 40 }
-
-[[scenes]]
-name = "absent"
-scene = "nowhere/scene.glb"
-optional = true
-"""
 
 
 def _keys(value: Any, prefix: str = "") -> set[str]:
