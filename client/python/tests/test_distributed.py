@@ -122,9 +122,11 @@ def test_render_arguments_name_every_setting() -> None:
     ]  # fmt: skip
 
 
-def test_ray_render_refuses_the_services_options() -> None:
+def test_ray_render_refuses_the_services_options_and_absent_scenes_before_ray_starts() -> None:
     result = CliRunner().invoke(app, ["render", "cornell", "--ray", "auto", "--priority", "3"])
     assert result.exit_code == 2 and "--priority" in result.stderr
+    result = CliRunner().invoke(app, ["render", "nowhere.glb", "--ray", "auto"])
+    assert result.exit_code == 2 and "nowhere.glb: no such file" in result.stderr
 
 
 # -- on the cluster --------------------------------------------------------------------------------------------

@@ -26,11 +26,14 @@ def render_on_ray(
     render_exe: str | None,
     server_only: dict[str, Any],
 ) -> None:
-    from ..distributed import DEFAULT_SPP, PartTiming, TaskOptions, connected, render
+    from ..distributed import BUILTIN_SCENES, DEFAULT_SPP, PartTiming, TaskOptions, connected, render
 
     for option, value in server_only.items():
         if value:
             raise typer.BadParameter("a render service's option: not with --ray", param_hint=option)
+    if not Path(scene).is_file() and scene not in BUILTIN_SCENES:  # before Ray starts
+        raise typer.BadParameter(f"{scene}: no such file, and not a built-in scene ({', '.join(BUILTIN_SCENES)})",
+                                 param_hint="SCENE")  # fmt: skip
     target = out if out is not None else Path(f"{Path(scene).stem}.exr")
     with handled(), connected(address) as cluster:
         output.info(cluster.describe())
