@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import secrets
 import subprocess
 from collections.abc import Iterator
 from pathlib import Path
@@ -25,6 +26,10 @@ from .test_compare import SCENE_SET
 # Every Ray process of these tests binds to and talks to 127.0.0.1 only: Ray's single-machine mode (its default on
 # macOS and Windows), read when ray is imported and inherited by the nodes it starts.
 os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+# Ray's token authentication, as in docker/kubernetes/, with a token of this session: every node and driver of
+# the tests (inheriting the environment) uses it, whatever ~/.ray/auth_token an earlier local Ray left behind.
+os.environ["RAY_AUTH_MODE"] = "token"
+os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(32)
 ray = pytest.importorskip("ray", reason="the ray extra is not installed (pip install -e './client/python[ray]')")
 cluster_utils = pytest.importorskip("ray.cluster_utils")
 
@@ -161,6 +166,25 @@ def test_bunny_through_the_command_equals_the_local_render(
     assert (tmp_path / "b.png").read_bytes()[:4] == b"\x89PNG"
     local = _local_render(render_binary, str(bunny), job, tmp_path / "local.exr", "--environment", "1,1,1")
     assert_same_image(out, local)
+
+
+def test_ray_auto_in_a_new_process_writes_the_local_image(
+    cluster: Any, merge_binary: Path, render_binary: Path, tmp_path: Path
+) -> None:
+    """The issue's command, as a user types it (no --render-exe: each node finds dacrt-render itself, here through
+    $DACRT_RENDER_EXE); `auto` in a fresh process joins the cluster this machine runs."""
+    import sys
+
+    dacrt_command = Path(sys.executable).parent / "dacrt"
+    job = {**JOB, "spp": 8}
+    env = {**os.environ, "DACRT_RENDER_EXE": str(render_binary), "DACRT_MERGE_EXE": str(merge_binary),
+           "DACRT_NO_PROGRESS": "1"}  # fmt: skip
+    done = subprocess.run([str(dacrt_command), "render", "cornell", "--ray", "auto", "--tasks", "4",
+                           *_job_args(job), "--out", str(tmp_path / "c.exr")], capture_output=True, text=True,
+                          timeout=300, env=env)  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert "8 spp in 4 tasks" in done.stderr
+    assert_same_image(tmp_path / "c.exr", _local_render(render_binary, "cornell", job, tmp_path / "local.exr"))
 
 
 def test_a_killed_worker_node_loses_nothing(
