@@ -232,6 +232,13 @@ def test_a_scene_that_fails_to_load_ends_the_job_with_the_loaders_message(
     assert result.exit_code == 1 and loader_message in result.stderr
 
 
+def test_tasks_larger_than_every_node_are_refused_at_once(cluster: Any, render_binary: Path, tmp_path: Path) -> None:
+    result = CliRunner().invoke(app, ["render", "cornell", "--ray", cluster.address, "--cpus-per-task", "2",
+                                      "--render-exe", str(render_binary), "--out", str(tmp_path / "never.exr")])
+    assert result.exit_code == 1 and "--cpus-per-task 2: no node of the cluster has that many CPUs" in result.stderr
+    assert not (tmp_path / "never.exr").exists()
+
+
 def test_a_merge_of_mismatched_parts_is_refused(merge_binary: Path, render_binary: Path, tmp_path: Path) -> None:
     def part(name: str, begin: int, count: int, seed: int) -> tuple[Path, Path]:
         out, stats = tmp_path / f"{name}.exr", tmp_path / f"{name}.json"

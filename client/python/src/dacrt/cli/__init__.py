@@ -15,6 +15,7 @@ from .._client import DEFAULT_TIMEOUT, Client
 from .._errors import JobError
 from ..models import Camera, Environment, Job, JobState, Radiance, RenderJob
 from ._output import EXIT_INTERRUPTED, Output, fail, handled
+from ._ray import CpusPerTask, RayAddress, RenderExe
 
 __all__ = ["app", "main"]
 
@@ -169,17 +170,12 @@ def render(
     out: Annotated[Path | None, typer.Option("--out", help="Where to write the EXR (default: JOB_ID.exr).")] = None,
     stats: Annotated[Path | None, typer.Option(help="Where to write the statistics JSON.")] = None,
     preview: Annotated[Path | None, typer.Option(help="Where to write the PNG preview.")] = None,
-    ray: Annotated[
-        str | None,
-        typer.Option("--ray", help="Render on Ray instead of a server: auto (this machine's cluster, else a local "
-                     "one) or a cluster's address."),
-    ] = None,
+    ray: RayAddress = None,
     tasks: Annotated[
         int | None, typer.Option(min=1, help="With --ray: sample ranges, one task each (default: one per CPU).")
     ] = None,
-    render_exe: Annotated[
-        str | None, typer.Option(help="With --ray: the dacrt-render every node runs (default: its PATH).")
-    ] = None,
+    render_exe: RenderExe = None,
+    cpus_per_task: CpusPerTask = 1,
     json_output: JsonFlag = False,
 ) -> None:
     """Upload SCENE if it is a file, render it, show the progress and download the outputs (with --ray: render it
@@ -200,7 +196,7 @@ def render(
 
         server_only = {"--name": name, "--label": label, "--priority": priority, "--idempotency-key": idempotency_key}
         render_on_ray(output, scene, job_spec, ray, tasks=tasks, out=out, stats=stats, preview=preview,
-                      render_exe=render_exe, server_only=server_only)  # fmt: skip
+                      render_exe=render_exe, cpus_per_task=cpus_per_task, server_only=server_only)  # fmt: skip
         return
     if tasks is not None or render_exe is not None:
         raise typer.BadParameter("only with --ray", param_hint="--tasks" if tasks is not None else "--render-exe")

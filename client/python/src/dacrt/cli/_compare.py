@@ -13,6 +13,7 @@ from .._server import LocalServer, find_server_binary
 from ..compare import BaseRunner, GateSettings, SceneSetError, load_baseline, load_scene_set, run_compare
 from . import _settings, app
 from ._output import EXIT_GATE, EXIT_USAGE, fail, handled
+from ._ray import CpusPerTask, RayAddress, RenderExe
 
 METHODS = ("afra", "ours", "embree")
 
@@ -41,13 +42,9 @@ def compare(
     ] = GateSettings.min_speedup,
     plots: Annotated[bool, typer.Option("--plots/--no-plots", help="Write the PNG and SVG plots.")] = True,
     json_output: Annotated[bool, typer.Option("--json", help="Print report.json on stdout.")] = False,
-    ray: Annotated[
-        str | None,
-        typer.Option("--ray", help="Run every job as a Ray task instead of on a server: auto or a cluster's address."),
-    ] = None,
-    render_exe: Annotated[
-        str | None, typer.Option(help="With --ray: the dacrt-render every node runs (default: its PATH).")
-    ] = None,
+    ray: RayAddress = None,
+    render_exe: RenderExe = None,
+    cpus_per_task: CpusPerTask = 1,
 ) -> None:
     """Render every scene of a scene set with every method; write report.json, report.md and plots; exit 3 when
     a gate fails."""
@@ -77,7 +74,7 @@ def compare(
             from ..distributed import RayRunner, TaskOptions, connected
 
             output.info(stack.enter_context(connected(ray)).describe())
-            runner = RayRunner(TaskOptions(render_program=render_exe), log=output.info)
+            runner = RayRunner(TaskOptions(cpus=cpus_per_task, render_program=render_exe), log=output.info)
         elif start_server is not None:
             binary = find_server_binary(start_server)
             if binary is None:

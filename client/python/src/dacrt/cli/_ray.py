@@ -4,13 +4,26 @@ same files a render on the server writes."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import typer
 from tqdm import tqdm
 
 from ..models import RenderJob
 from ._output import EXIT_INTERRUPTED, Output, handled
+
+#: The options `dacrt render` and `dacrt compare` share for Ray.
+RayAddress = Annotated[
+    str | None,
+    typer.Option("--ray", help="Run on Ray instead of a server: auto (this machine's cluster, else a local one) or a "
+                 "cluster's address."),
+]  # fmt: skip
+RenderExe = Annotated[
+    str | None, typer.Option(help="With --ray: the dacrt-render every node runs (default: its own, or PATH's).")
+]
+CpusPerTask = Annotated[
+    float, typer.Option(min=0.01, help="With --ray: CPUs Ray reserves for each task (dacrt-render's threads).")
+]
 
 
 def render_on_ray(
@@ -24,6 +37,7 @@ def render_on_ray(
     stats: Path | None,
     preview: Path | None,
     render_exe: str | None,
+    cpus_per_task: float,
     server_only: dict[str, Any],
 ) -> None:
     from ..distributed import BUILTIN_SCENES, DEFAULT_SPP, PartTiming, TaskOptions, connected, render
@@ -46,7 +60,8 @@ def render_on_ray(
         try:
             with bar:
                 done = render(scene, job, target, tasks=tasks, stats=stats, preview=preview,
-                              options=TaskOptions(render_program=render_exe), on_part=arrived)  # fmt: skip
+                              options=TaskOptions(cpus=cpus_per_task, render_program=render_exe),
+                              on_part=arrived)  # fmt: skip
         except KeyboardInterrupt:
             output.info("dacrt: interrupted: the render's tasks were cancelled")
             raise typer.Exit(EXIT_INTERRUPTED) from None

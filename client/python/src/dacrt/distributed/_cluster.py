@@ -42,6 +42,15 @@ def cluster_info() -> ClusterInfo:
                        cpus=float(ray.cluster_resources().get("CPU", 0.0)))  # fmt: skip
 
 
+def require_cpus(cpus: float) -> None:
+    """Refuses tasks of ``cpus`` CPUs that no node of the cluster can run (Ray would wait for one forever)."""
+    ray = import_ray()
+    largest = max((float(n.get("Resources", {}).get("CPU", 0.0)) for n in ray.nodes() if n.get("Alive")), default=0.0)
+    if largest < cpus:
+        raise DistributedError(f"--cpus-per-task {cpus:g}: no node of the cluster has that many CPUs (the largest has "
+                               f"{largest:g})")  # fmt: skip
+
+
 @contextlib.contextmanager
 def connected(address: str) -> Iterator[ClusterInfo]:
     """Ray for the duration of the block: ``auto`` is ray.init()'s own search: the cluster of $RAY_ADDRESS (as in a

@@ -13,7 +13,7 @@ from typing import Any
 from .._images import Image, read_exr
 from ..compare.runner import COUNTERS, BaseRunner
 from ..compare.sceneset import SceneEntry
-from ._cluster import cluster_info, import_ray
+from ._cluster import cluster_info, import_ray, require_cpus
 from ._render import Submitted, TaskOptions, resolve, submit
 from ._scene import package_scene
 from ._tasks import NodeInfo, TaskResult, render_arguments
@@ -63,6 +63,7 @@ class RayRunner(BaseRunner):
         super().__init__(log)
         self.options = options or TaskOptions()
         self._cluster = cluster_info()
+        require_cpus(self.options.cpus)
         self._scenes: dict[str, Any] = {}
         self._queued: dict[_Key, deque[Submitted]] = {}
         self._scene_hashes: dict[str, str] = {}

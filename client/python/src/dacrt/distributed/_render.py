@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ..models import RenderJob
-from ._cluster import ClusterInfo, DistributedError, cluster_info, import_ray
+from ._cluster import ClusterInfo, DistributedError, cluster_info, import_ray, require_cpus
 from ._merge import find_merge_program, merge_parts
 from ._scene import ScenePackage, package_scene
 from ._tasks import NodeInfo, RenderTaskError, TaskResult, render_arguments, run_dacrt_render
@@ -200,6 +200,7 @@ def render(
     ray = import_ray()
     started = time.monotonic()
     cluster = cluster_info()
+    require_cpus(options.cpus)
     spp = job.spp if job.spp is not None else DEFAULT_SPP
     if tasks is None:
         tasks = max(1, min(spp, int(cluster.cpus // options.cpus) if options.cpus > 0 else 1))
