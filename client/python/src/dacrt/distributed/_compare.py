@@ -100,7 +100,7 @@ class RayRunner(BaseRunner):
             self._scene_hashes.setdefault(entry.scene, str(image.attributes.get("dacrt/sceneHash", entry.scene)))
             record["spec"]["sceneId"] = self._scene_hashes[entry.scene]
         self._nodes.setdefault(result.node.node_id, result.node)
-        self.log(f"{entry.name}: {method} at {spp or 'the entry'} spp on {result.node.describe()}")
+        self.log(f"{entry.name}: {method}{f' at {spp} spp' if spp else ''} ran on {result.node.describe()}")
         return record, image
 
     def describe(self) -> dict[str, Any]:
