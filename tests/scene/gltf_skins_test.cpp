@@ -254,7 +254,9 @@ void expect_skinned_vertices_match_the_formula(const std::string& model_name, si
     }
     EXPECT_GT(checked, 0u);
     for (const Vec3f& n : scene.normals) {
-      if (n.x != 0.f || n.y != 0.f || n.z != 0.f) ASSERT_NEAR(length(n), 1.f, 1e-5f) << "skinned normals stay unit";
+      if (n.x != 0.f || n.y != 0.f || n.z != 0.f) {
+        ASSERT_NEAR(length(n), 1.f, 1e-5f) << "skinned normals stay unit";
+      }
     }
   }
 }
