@@ -52,7 +52,9 @@ void expect_merge_matches(const ImageRGBA& merged, const ImageRGBA& full, const 
       ++identical;
       continue;
     }
-    if (i % 4 == 3 && exact_alpha) ASSERT_EQ(a, b) << what << " alpha of pixel " << i / 4;
+    if (i % 4 == 3 && exact_alpha) {
+      ASSERT_EQ(a, b) << what << " alpha of pixel " << i / 4;
+    }
     ASSERT_NEAR(a, b, std::max(1e-6f, 2.4e-7f * std::fabs(b))) << what << " value " << i;
     identical += a == b;
   }

@@ -146,7 +146,9 @@ inline void expect_consistent(const RenderScene& s) {
   for (uint32_t m : s.triangle_material) ASSERT_LT(m, s.materials.size());
   // Unit length, or zero: a flat-shaded vertex (a primitive without NORMAL, glTF 2.0 §3.7.2.1).
   for (const Vec3f& n : s.normals) {
-    if (length(n) != 0.f) ASSERT_NEAR(length(n), 1.f, 1e-5f);
+    if (length(n) != 0.f) {
+      ASSERT_NEAR(length(n), 1.f, 1e-5f);
+    }
   }
   for (float uv : s.uvs) ASSERT_TRUE(std::isfinite(uv));
   for (const Material& m : s.materials) {

@@ -60,7 +60,9 @@ TEST(KhronosConformance, AlphaBlendModeTestOpaqueIgnoresAlphaAndMaskCutsAtItsCut
     const int m = material_named(scene, c.material);
     const Material& material = scene.materials[size_t(m)];
     ASSERT_TRUE(material.base_color_texture.present()) << c.material;
-    if (c.cutoff > 0.f) EXPECT_FLOAT_EQ(material.alpha_cutoff, c.cutoff) << c.material;
+    if (c.cutoff > 0.f) {
+      EXPECT_FLOAT_EQ(material.alpha_cutoff, c.cutoff) << c.material;
+    }
     // The tall quad of the material (MatOpaque also has the decals and arrow marks).
     BBox3f quad;
     for (const BBox3f& part : components_of(scene, m)) {

@@ -166,8 +166,12 @@ TEST(KhronosConformance, CamerasPerspectiveCameraSeesTheSquareWhereItProjects) {
     for (int x = 0; x < kSize; ++x) {
       const bool in = x >= inside.x0 && x < inside.x1 && y >= inside.y0 && y < inside.y1;
       const bool out = x < outside.x0 || x >= outside.x1 || y < outside.y0 || y >= outside.y1;
-      if (in) ASSERT_EQ(result.color.at(x, y)[3], 1.f) << x << ", " << y;
-      if (out) ASSERT_EQ(result.color.at(x, y)[3], 0.f) << x << ", " << y;
+      if (in) {
+        ASSERT_EQ(result.color.at(x, y)[3], 1.f) << x << ", " << y;
+      }
+      if (out) {
+        ASSERT_EQ(result.color.at(x, y)[3], 0.f) << x << ", " << y;
+      }
     }
 }
 
