@@ -12,12 +12,19 @@
 
 FROM debian:12 AS build
 ARG RUN_TESTS=0
+# Behind a TLS-inspecting proxy, the builder passes its CA bundle (mounted for the build only) to npm and pip,
+# e.g. --volume /etc/ssl/certs/ca-certificates.crt:/run/build-ca.crt:ro --build-arg NODE_EXTRA_CA_CERTS=/run/build-ca.crt
+# --build-arg PIP_CERT=/run/build-ca.crt (scripts/test_docker_image.sh does so when this machine uses one). Unset
+# otherwise; nothing of it stays in the image.
+ARG NODE_EXTRA_CA_CERTS
+ARG PIP_CERT
 WORKDIR /src
 COPY . .
 RUN rm -rf build build-* \
  && if [ "$RUN_TESTS" = "1" ]; then bash scripts/run_tests.sh; else bash scripts/build.sh dacrt-server dacrt-render dacrt-merge; fi
 
 FROM debian:12-slim AS runtime
+ARG PIP_CERT
 COPY scripts/install_runtime_dependencies.sh /tmp/scripts/
 COPY scripts/lib/ /tmp/scripts/lib/
 COPY client/python/ /tmp/client/

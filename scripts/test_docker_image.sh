@@ -224,12 +224,22 @@ fi
 
 # ---------------------------------------------------------------------------------------------------------------
 step "podman build -f docker/Dockerfile (both stages)"
+# Where this machine reaches the npm registry and PyPI through a TLS-inspecting proxy (its CA bundle named by
+# NODE_EXTRA_CA_CERTS, PIP_CERT or SSL_CERT_FILE), the build's npm and pip get the same bundle, mounted for the
+# build only (docker/Dockerfile's ARGs).
+ca_args=()
+ca_bundle=${NODE_EXTRA_CA_CERTS:-${PIP_CERT:-${SSL_CERT_FILE:-}}}
+if [ -n "$ca_bundle" ] && [ -f "$ca_bundle" ]; then
+  echo "note: npm and pip in the build use this machine's CA bundle $ca_bundle"
+  ca_args=(--volume "$ca_bundle:/run/build-ca.crt:ro" --build-arg NODE_EXTRA_CA_CERTS=/run/build-ca.crt
+           --build-arg PIP_CERT=/run/build-ca.crt)
+fi
 # --format docker: an OCI image would drop HEALTHCHECK. --pull=never: the FROM images are the local ones.
 # The full log goes to $cache/build.log; the steps and errors to the terminal.
 if [ "$build" = 0 ]; then
   echo "skipped (--no-build)"
 elif ! podman_build --isolation=chroot --ulimit nofile=1024:4096 --format docker --pull=never "${no_cache[@]}" \
-  -f docker/Dockerfile -t "$image" . 2>&1 | tee "$cache/build.log" |
+  "${ca_args[@]}" -f docker/Dockerfile -t "$image" . 2>&1 | tee "$cache/build.log" |
   { grep -E '(^|\] )STEP|^--> Using cache|^COMMIT|^Error' || true; }; then
   tail -n 40 "$cache/build.log" >&2
   fail "podman build failed (log: $cache/build.log)"
