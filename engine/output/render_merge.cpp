@@ -147,7 +147,7 @@ MergedRender merge_render_parts(const std::vector<std::string>& paths) {
   const size_t alpha = index_of("A"), depth = index_of("Z");
   const double spp = double(parts[0].spp);
   std::vector<float> merged(channels * pixels);
-  std::vector<double> sum(channels), hits_of_part(parts.size());
+  std::vector<double> sum(channels);
   for (size_t p = 0; p < pixels; ++p) {
     std::fill(sum.begin(), sum.end(), 0.0);
     double hits = 0.0;
@@ -155,13 +155,13 @@ MergedRender merge_render_parts(const std::vector<std::string>& paths) {
       const float* v = parts[i].channels.values.data() + p * channels;
       const double n = double(parts[i].sample_count);
       // Alpha is the part's share of samples that hit: the count itself, exactly, below 2^24 samples.
-      hits_of_part[i] = std::nearbyint(double(v[alpha]) * n);
-      hits += hits_of_part[i];
+      const double part_hits = std::nearbyint(double(v[alpha]) * n);
+      hits += part_hits;
       for (size_t c = 0; c < channels; ++c) {
         if (c == alpha) continue;
         // Depth is a mean over the samples that hit; everything else a mean over all samples.
         if (c == depth) {
-          if (hits_of_part[i] > 0.0) sum[c] += double(v[c]) * hits_of_part[i];
+          if (part_hits > 0.0) sum[c] += double(v[c]) * part_hits;
         } else {
           sum[c] += double(v[c]) * n;
         }

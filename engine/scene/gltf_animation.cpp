@@ -124,21 +124,21 @@ std::vector<Animation> read_animations(const tinygltf::Model& model, const std::
   return animations;
 }
 
-size_t find_animation(const std::vector<Animation>& animations, const std::string& name_or_index,
+size_t find_animation(const std::vector<std::string>& names, const std::string& name_or_index,
                       const std::string& source) {
   if (!name_or_index.empty() && name_or_index.find_first_not_of("0123456789") == std::string::npos) {
     const size_t index = std::stoul(name_or_index);
-    if (index < animations.size()) return index;
+    if (index < names.size()) return index;
   }
-  for (size_t a = 0; a < animations.size(); ++a) {
-    if (animations[a].name == name_or_index) return a;
+  for (size_t a = 0; a < names.size(); ++a) {
+    if (names[a] == name_or_index) return a;
   }
   std::string list;
-  for (size_t a = 0; a < animations.size(); ++a) {
-    list += (list.empty() ? "" : ", ") + std::to_string(a) + (animations[a].name.empty() ? "" : " '" + animations[a].name + "'");
+  for (size_t a = 0; a < names.size(); ++a) {
+    list += (list.empty() ? "" : ", ") + std::to_string(a) + (names[a].empty() ? "" : " '" + names[a] + "'");
   }
   throw SceneError(source + ": no animation '" + name_or_index + "' (the file has " +
-                   (animations.empty() ? std::string("none") : list) + ")");
+                   (names.empty() ? std::string("none") : list) + ")");
 }
 
 std::vector<std::optional<Mat4d>> animated_local_transforms(const tinygltf::Model& model, const Animation& animation,

@@ -35,8 +35,8 @@ struct Animation {
 /// the inputs (three per key for CUBICSPLINE), non-finite values, a zero rotation quaternion.
 std::vector<Animation> read_animations(const tinygltf::Model& model, const std::string& source);
 
-/// The animation a user names: a decimal index, or a name. Throws SceneError listing the file's animations.
-size_t find_animation(const std::vector<Animation>& animations, const std::string& name_or_index,
+/// The animation a user names, among the file's animation `names` in order: a decimal index, or a name. Throws SceneError listing the file's animations.
+size_t find_animation(const std::vector<std::string>& names, const std::string& name_or_index,
                       const std::string& source);
 
 /// The local transforms the animation gives its nodes at time t (seconds; held before its start and after its

@@ -51,9 +51,12 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
   std::optional<std::vector<Mat4d>> skinned;
   if (joint_matrices && !local.weights.empty()) skinned = vertex_skin_matrices(local, *joint_matrices, mesh_index);
   // Morph targets first, in the mesh's space (then skinning or the node's transform applies to the result).
-  std::vector<Vec3f> morphed_positions = local.positions, morphed_normals = local.normals;
+  // Copies only for a mesh with targets; every other instance reads the cached local mesh as it is.
+  std::vector<Vec3f> morphed_positions, morphed_normals;
   const size_t targets = local.target_positions.size();
   if (targets > 0) {
+    morphed_positions = local.positions;
+    morphed_normals = local.normals;
     std::vector<float> weights(targets, 0.f);
     const std::vector<double>& defaults = model_.meshes[mesh_index].weights;
     for (size_t k = 0; k < targets && k < defaults.size(); ++k) weights[k] = float(defaults[k]);
@@ -76,7 +79,7 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
   std::vector<Vec3f> positions;
   positions.reserve(local.positions.size());
   for (size_t v = 0; v < local.positions.size(); ++v) {
-    positions.push_back((skinned ? (*skinned)[v] : world).point(morphed_positions[v]));
+    positions.push_back((skinned ? (*skinned)[v] : world).point(targets > 0 ? morphed_positions[v] : local.positions[v]));
   }
   // A mirroring node transform reverses the winding (glTF 2.0 specification, "Transformations"); swap two
   // corners back so that front faces stay counter-clockwise in world space. (Skins are left as they are: their
@@ -86,7 +89,8 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
     for (size_t i = 0; i < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
   }
   if (attributes_ == Attributes::shading) {
-    add_shading(local, morphed_normals, world, skinned ? &*skinned : nullptr, positions, indices);
+    add_shading(local, targets > 0 ? morphed_normals : local.normals, world, skinned ? &*skinned : nullptr, positions,
+                indices);
   }
   const auto base = static_cast<uint32_t>(mesh_.positions.size());
   mesh_.positions.insert(mesh_.positions.end(), positions.begin(), positions.end());

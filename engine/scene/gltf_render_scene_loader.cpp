@@ -70,7 +70,9 @@ RenderScene load_render_scene(const std::string& path, const RenderSceneOptions&
   if (options.animation_time) {
     if (!std::isfinite(*options.animation_time)) throw SceneError(path + ": the animation time is not finite");
     const std::vector<gltf::Animation> animations = gltf::read_animations(model, path);
-    const size_t chosen = gltf::find_animation(animations, options.animation.empty() ? "0" : options.animation, path);
+    std::vector<std::string> names;
+    for (const gltf::Animation& a : animations) names.push_back(a.name);
+    const size_t chosen = gltf::find_animation(names, options.animation.empty() ? "0" : options.animation, path);
     pose = gltf::animated_local_transforms(model, animations[chosen], *options.animation_time);
     morph_weights = gltf::animated_morph_weights(model, animations[chosen], *options.animation_time);
   }
@@ -133,9 +135,9 @@ std::vector<AnimationSummary> list_animations(const std::string& path) {
 
 size_t choose_animation(const std::vector<AnimationSummary>& animations, const std::string& name_or_index,
                         const std::string& path) {
-  std::vector<gltf::Animation> named;
-  for (const AnimationSummary& a : animations) named.push_back({a.name, {}, a.start, a.end});
-  return gltf::find_animation(named, name_or_index.empty() ? "0" : name_or_index, path);
+  std::vector<std::string> names;
+  for (const AnimationSummary& a : animations) names.push_back(a.name);
+  return gltf::find_animation(names, name_or_index.empty() ? "0" : name_or_index, path);
 }
 
 }  // namespace dacrt

@@ -118,9 +118,10 @@ int light_reference(const tinygltf::Value& value) {
 /// Depth-first over the scene's trees (children in file order), collecting mesh instances, camera and light
 /// nodes.
 /// Iterative, so a deep hierarchy cannot overflow the stack; a node reached twice means the file's hierarchy is
-/// not a forest (a root that is also a child, or a cycle through a root) and is refused.
-void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, const std::string& source,
-                const std::vector<std::optional<Mat4d>>* locals, SceneInstances& out) {
+/// not a forest (a root that is also a child, or a cycle through a root) and is refused. Returns which nodes it
+/// reached.
+std::vector<char> walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, const std::string& source,
+                             const std::vector<std::optional<Mat4d>>* locals, SceneInstances& out) {
   std::vector<char> visited(model.nodes.size(), 0);
   std::vector<std::pair<size_t, Mat4d>> stack;
   for (auto root = roots.rbegin(); root != roots.rend(); ++root) stack.emplace_back(*root, Mat4d{});
@@ -169,6 +170,7 @@ void walk_scene(const tinygltf::Model& model, const std::vector<size_t>& roots, 
       stack.emplace_back(size_t(*child), world);
     }
   }
+  return visited;
 }
 
 }  // namespace
@@ -205,23 +207,11 @@ SceneInstances collect_scene_instances(const tinygltf::Model& model, const std::
   SceneInstances instances;
   instances.node_world.resize(model.nodes.size());
   const std::vector<long> parents = node_parents(model, source);
-  walk_scene(model, scene_roots(model, parents, source), source, local_overrides, instances);
+  std::vector<char> reached = walk_scene(model, scene_roots(model, parents, source), source, local_overrides, instances);
   // Nodes outside the scene's trees (a skin's joints may be): their world matrix through their own parents.
   const auto local = [&](size_t n) {
     return local_overrides && (*local_overrides)[n] ? *(*local_overrides)[n] : local_transform(model.nodes[n], n, source);
   };
-  std::vector<char> reached(model.nodes.size(), 0);
-  {
-    // Which nodes the walk set: those reachable from the roots.
-    std::vector<size_t> stack = scene_roots(model, parents, source);
-    while (!stack.empty()) {
-      const size_t n = stack.back();
-      stack.pop_back();
-      if (reached[n]) continue;
-      reached[n] = 1;
-      for (int child : model.nodes[n].children) stack.push_back(size_t(child));
-    }
-  }
   for (size_t n = 0; n < model.nodes.size(); ++n) {
     if (reached[n]) continue;
     std::vector<size_t> chain;  // n, its parent, ... up to a root or a node already known
