@@ -6,6 +6,13 @@ add_library(dacrt_bench_core STATIC
   bench_methods.cpp
   bench_streams.cpp
   bench_runner.cpp
+  trace_measurement.cpp
+  crossover.cpp
+  dynamic_bench.cpp
+  dynamic_summary.cpp
+  dynamic_report_json.cpp
+  dynamic_report_table.cpp
+  animated_scene_poser.cpp
   memory_probe.cpp
   machine_info.cpp
   report_table.cpp
@@ -18,7 +25,7 @@ add_library(dacrt_bench_core STATIC
   mismatch_report.cpp
 )
 target_include_directories(dacrt_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine nlohmann_json::nlohmann_json PRIVATE dacrt::command_line)
+target_link_libraries(dacrt_bench_core PUBLIC dacrt::engine dacrt::command_line nlohmann_json::nlohmann_json PRIVATE dacrt::output)
 add_library(dacrt::bench ALIAS dacrt_bench_core)
 
 add_executable(dacrt-bench main.cpp)

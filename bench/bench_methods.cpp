@@ -80,6 +80,7 @@ std::vector<std::string> known_method_names() {
   std::vector<std::string> names = tracer_names();
   for (const MethodVariant& v : method_variants()) names.push_back(v.name);
   names.push_back("embree-robust");
+  names.push_back("embree-refit");
   return names;
 }
 
@@ -93,6 +94,12 @@ std::unique_ptr<Tracer> make_bench_tracer(std::string_view method, const TracerO
     EmbreeOptions robust;
     robust.robust = true;
     return make_embree_tracer(options, robust);
+  }
+  if (method == "embree-refit") {
+    // Embree's dynamic scene: a later set_scene of the same topology refits (EmbreeOptions::refit).
+    EmbreeOptions refit;
+    refit.refit = true;
+    return make_embree_tracer(options, refit);
   }
   const MethodVariant* variant = find_variant(method);
   if (!variant) return make_tracer(method, options);

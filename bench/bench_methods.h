@@ -1,7 +1,7 @@
 #pragma once
 // Method names dacrt-bench understands: the tracer factory's, the ablation variants of `ours` (each with one of
 // Nabata et al.'s three mechanisms off), the variants of the shared recursion (each of issue 9's changes off, or
-// both: the recursion as the papers describe it), and Embree in robust mode.
+// both: the recursion as the papers describe it), and Embree in robust and refit modes.
 
 #include <memory>
 #include <string>
@@ -28,7 +28,8 @@ const std::vector<std::string>& ablation_method_names();
 /// Issue 9's improvements switched off one at a time, and both methods as published: "ours-algorithm-2-order",
 /// "ours-sample-all", "afra-second-at-back", "afra-all-front", "afra-paper", "ours-paper".
 const std::vector<std::string>& recursion_ablation_method_names();
-/// The tracer factory's names, the variants, and "embree-robust" (Embree with EmbreeOptions::robust).
+/// The tracer factory's names, the variants, "embree-robust" (Embree with EmbreeOptions::robust) and
+/// "embree-refit" (EmbreeOptions::refit: later scenes of the same topology refit the first one's BVH).
 bool is_known_method(std::string_view method);
 std::vector<std::string> known_method_names();
 /// The DACRT methods (afra, ours and their variants) must agree ray for ray; Embree may differ on ties.

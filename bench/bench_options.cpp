@@ -8,6 +8,7 @@
 #include "command_line/command_line_parser.h"
 #include "command_line/option_checks.h"
 #include "dacrt/kernels/kernel_table.h"
+#include "output/scene_hash.h"
 #include "scene_naming.h"
 
 namespace dacrt::bench {
@@ -57,7 +58,7 @@ CLI::Validator one_of(std::vector<std::string> allowed) {
 
 /// What the command line holds as text until it is checked as a whole (lists, names).
 struct RawArguments {
-  std::string sizes, kinds, methods, isa = "auto", double_miss;
+  std::string sizes, kinds, methods, isa = "auto", double_miss, frames;
 };
 
 // The synopsis names placeholders only; the defaults are in the option list, captured from BenchOptions.
@@ -68,7 +69,7 @@ const char* kUsage =
     "                   [--leaf-rays N] [--leaf-triangles N] [--chunks-per-thread N] [--skip-alpha A]\n"
     "                   [--sampling-min-rays N] [--sampling-saving F] [--samples N_s]\n"
     "                   [--double-miss right|neither] [--explain-mismatches N] [--explain-csv F] [--profile]\n"
-    "                   [--profile-choices]\n"
+    "                   [--profile-choices] [--frames A-B[:STEP] [--fps F] [--animation NAME|INDEX]]\n"
     "\n"
     "Times closest-hit tracing of ray streams with each method and checks that the methods agree.";
 
@@ -86,6 +87,12 @@ const char* kFooter =
     "\"t_ulp_differences\", \"t_mismatches\", \"ties\", \"mismatches\", \"explained\" (with\n"
     "--explain-mismatches: {\"disagreements\", \"sample\", and a count per class}), memory, \"seed\",\n"
     "\"repeat\"}]}.\n"
+    "With --frames, one animated glTF --scene is posed at each frame and every method builds (embree: a new\n"
+    "BVH, embree-refit: a refit of the first frame's) and traces the same streams on it; the camera stays\n"
+    "the first frame's. Defaults then: --methods afra,ours,embree,embree-refit --kinds primary,diffuse\n"
+    "--sizes 128,256,512,1024,2048 --spp 1. JSON: {\"machine\", \"scene\", \"animation\", \"fps\", \"frames\":\n"
+    "[{\"frame\", \"time_s\", \"update_ms\", \"results\": [{\"size\", \"kind\", \"method\", \"rays\", \"build_ms\",\n"
+    "\"trace_ms\", \"total_ms\", cold ones, hit counts}]}], \"medians\", \"crossovers\"} (bench/dynamic_report_json.h).\n"
     "Exit status: 0 on success, 2 for bad arguments, 1 for other errors, 3 when two DACRT methods\n"
     "disagree on some ray's closest hit (the results are still printed and written).";
 
@@ -184,6 +191,36 @@ void add_options(CLI::App& app, BenchOptions& o, RawArguments& raw) {
                "--profile, and at the top-most nodes where ours' sampled split differs from the\n"
                "SAH's, also trace the SAH's split on a copy: what the choices cost or saved, measured\n"
                "(the copies add to the times: not for timings)");
+  app.add_option("--frames", raw.frames,
+                 "the dynamic benchmark: frames A to B (every STEP-th) of the --scene's animation, frame n\n"
+                 "at n / --fps s; per frame the pose, then each method's build and trace")
+      ->option_text("A-B[:STEP]");
+  app.add_option("--fps", o.fps, "frames per second of --frames")->option_text("F")->capture_default_str();
+  app.add_option("--animation", o.animation, "which animation --frames plays: a name or an index (default: the first)")
+      ->option_text("NAME|INDEX");
+}
+
+/// --frames and the options that go with it; the range is checked against the animation's length by the
+/// dynamic benchmark, which reads the file.
+void resolve_frames(const CLI::App& app, const RawArguments& raw, BenchOptions& o) {
+  if (!app.count("--frames")) {
+    for (const char* option : {"--fps", "--animation"}) {
+      if (app.count(option)) throw std::invalid_argument(std::string(option) + " needs --frames");
+    }
+    return;
+  }
+  o.frames = command_line::parse_frame_range("--frames", raw.frames);
+  command_line::check_fps("--fps", o.fps);
+  if (o.scenes.size() != 1 || !output::is_gltf_path(o.scenes.front())) {
+    throw std::invalid_argument("--frames needs exactly one --scene, an animated .gltf or .glb file");
+  }
+  if (o.explain_mismatches > 0) throw std::invalid_argument("--explain-mismatches is not valid with --frames");
+  if (o.profile) throw std::invalid_argument("--profile is not valid with --frames (profile one frame without it)");
+  const DynamicDefaults defaults;
+  if (!app.count("--methods")) o.methods = defaults.methods;
+  if (!app.count("--kinds")) o.kinds = defaults.kinds;
+  if (!app.count("--sizes")) o.sizes = defaults.sizes;
+  if (!app.count("--spp")) o.spp = defaults.spp;
 }
 
 }  // namespace
@@ -249,6 +286,7 @@ BenchOptions parse_bench_options(const std::vector<std::string>& args) {
       if (std::find(o.methods.begin(), o.methods.end(), m) == o.methods.end()) o.methods.push_back(m);
     }
   };
+  resolve_frames(app, raw, o);
   if (o.ablation) add_methods(ablation_method_names());
   if (o.improvements_ablation) add_methods(recursion_ablation_method_names());
   return o;

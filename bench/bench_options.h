@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <string>
 
-#include "dacrt/dacrt_config.h"
+#include <optional>
 #include <vector>
+
+#include "command_line/frame_range.h"
+#include "dacrt/dacrt_config.h"
 
 #include "trace/tracer.h"
 
@@ -32,7 +35,20 @@ struct BenchOptions {
   std::string explain_csv_path;                       ///< --explain-csv F: every checked ray as a CSV line
   bool profile = false;                               ///< --profile: time each phase of the DACRT recursion
   bool profile_split_choices = false;                 ///< --profile-choices: also trace the SAH's alternatives
+  /// --frames A-B[:STEP]: the dynamic benchmark (dynamic_bench.h) over these frames of the one --scene's
+  /// animation, each frame posed at frame / fps seconds. Unset: the static benchmark.
+  std::optional<command_line::FrameRange> frames;
+  double fps = 24.0;                                  ///< --fps, with --frames
+  std::string animation;                              ///< --animation NAME|INDEX, with --frames; empty: the first
   bool help = false;
+};
+
+/// What --frames changes when --methods, --kinds, --sizes or --spp are not given: the issue 15 sweep.
+struct DynamicDefaults {
+  std::vector<std::string> methods{"afra", "ours", "embree", "embree-refit"};
+  std::vector<std::string> kinds{"primary", "diffuse"};
+  std::vector<int> sizes{128, 256, 512, 1024, 2048};
+  int spp = 1;
 };
 
 /// Parses argv[1..] (without the program name). Throws std::invalid_argument naming the bad argument.

@@ -11,7 +11,6 @@
 #include "report_profile.h"
 
 namespace dacrt::bench {
-namespace {
 
 nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
   const TraceStats& s = r.stats;
@@ -77,12 +76,9 @@ nlohmann::json result_json(const BenchResult& r, const BenchOptions& options) {
   return j;
 }
 
-}  // namespace
-
-void write_json_report(const std::vector<BenchResult>& results, const BenchOptions& options, const std::string& path) {
+nlohmann::json machine_json(const BenchOptions& options) {
   const MachineInfo machine = probe_machine();
-  nlohmann::json doc;
-  doc["machine"] = {
+  return {
       {"cpu_model", machine.cpu_model},
       {"logical_cpus", machine.logical_cpus},
       {"isa", isa_name(options.isa)},
@@ -91,12 +87,21 @@ void write_json_report(const std::vector<BenchResult>& results, const BenchOptio
       {"cpu_has_avx2", machine.has_avx2},
       {"cpu_has_avx512f", machine.has_avx512f},
   };
-  doc["results"] = nlohmann::json::array();
-  for (const BenchResult& r : results) doc["results"].push_back(result_json(r, options));
+}
+
+void write_json_file(const nlohmann::json& doc, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot open '" + path + "' for writing");
   out << doc.dump(2) << "\n";
   if (!out) throw std::runtime_error("failed writing '" + path + "'");
+}
+
+void write_json_report(const std::vector<BenchResult>& results, const BenchOptions& options, const std::string& path) {
+  nlohmann::json doc;
+  doc["machine"] = machine_json(options);
+  doc["results"] = nlohmann::json::array();
+  for (const BenchResult& r : results) doc["results"].push_back(result_json(r, options));
+  write_json_file(doc, path);
 }
 
 }  // namespace dacrt::bench

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "command_line/command_line_parser.h"
+#include "command_line/frame_range.h"
 #include "command_line/option_checks.h"
 #include "render/job_limits.h"
 
@@ -402,23 +403,9 @@ void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions&
     return;
   }
   f.enabled = true;
-  const std::string& text = raw.frames;
-  int first = 0, last = 0, step = 1, used = 0;
-  const bool with_step = std::sscanf(text.c_str(), "%d-%d:%d%n", &first, &last, &step, &used) == 3;
-  if (!with_step && !(std::sscanf(text.c_str(), "%d-%d%n", &first, &last, &used) == 2)) used = 0;
-  if (used == 0 || size_t(used) != text.size()) {
-    throw std::invalid_argument("--frames: expected A-B or A-B:STEP (frame numbers from 0), got '" + text + "'");
-  }
-  if (first < 0) throw std::invalid_argument("--frames: frame " + std::to_string(first) + " is negative");
-  if (first > last) {
-    throw std::invalid_argument("--frames: " + text + " is inverted (the first frame, " + std::to_string(first) +
-                                ", comes after the last, " + std::to_string(last) + ")");
-  }
-  if (step < 1) throw std::invalid_argument("--frames: the step must be at least 1, got " + std::to_string(step));
-  if (!(std::isfinite(f.fps) && f.fps > 0.0 && f.fps <= 1000.0)) {
-    throw std::invalid_argument("--fps: " + std::to_string(f.fps) + " is outside (0, 1000]");
-  }
-  f.first = first, f.last = last, f.step = step;
+  const command_line::FrameRange range = command_line::parse_frame_range("--frames", raw.frames);
+  command_line::check_fps("--fps", f.fps);
+  f.first = range.first, f.last = range.last, f.step = range.step;
   if (o.sweep.enabled) throw std::invalid_argument("--frames is not valid with --sweep");
   if (!o.reference_path.empty()) throw std::invalid_argument("--reference is not valid with --frames (one reference, many frames)");
   if (f.frames().size() > 1) {

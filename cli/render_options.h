@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line/frame_range.h"
 #include "image/tone_map.h"
 #include "render/render_settings.h"
 
@@ -22,16 +23,10 @@ struct SweepOptions {
 
 /// --frames A-B[:STEP]: an animated glTF file rendered at frames A, A+STEP, ... B, frame n at time n / fps
 /// seconds of the chosen animation; every output path's run of '#' becomes the zero-padded frame number.
-struct FrameOptions {
+struct FrameOptions : command_line::FrameRange {  // first, last, step and frames() (command_line/frame_range.h)
   bool enabled = false;
-  int first = 0, last = 0, step = 1;
   double fps = 24.0;
   std::string animation;  ///< a name or an index; empty: the first
-  std::vector<int> frames() const {
-    std::vector<int> out;
-    for (int f = first; f <= last; f += step) out.push_back(f);
-    return out;
-  }
 };
 
 /// `pattern` with its first run of '#' replaced by `frame`, zero-padded to the run's length (frame.####.exr ->

@@ -4,6 +4,7 @@ add_library(dacrt_command_line STATIC
   option_checks.cpp
   help_formatter.cpp
   command_line_parser.cpp
+  frame_range.cpp
 )
 target_include_directories(dacrt_command_line PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dacrt_command_line PUBLIC CLI11::CLI11)

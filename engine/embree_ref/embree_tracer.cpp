@@ -15,12 +15,14 @@
 #include <vector>
 
 #include "embree_ref/embree_device.h"
+#include "embree_ref/embree_refit.h"
 #include "simd/cpu_isa.h"
 
 namespace dacrt {
 
 using embree_detail::EmbreeDevice;
 using embree_detail::GeometryHandle;
+using embree_detail::RefitTarget;
 using embree_detail::SceneHandle;
 
 namespace {
@@ -112,6 +114,11 @@ struct EmbreeTracer::Impl {
     });
   }
 
+  /// Builds (or refits) the scene's BVH with at most `threads` threads.
+  void commit(RTCScene to_commit) const {
+    tbb::task_arena(threads).execute([&] { rtcCommitScene(to_commit); });
+  }
+
   RTCScene committed_scene(const char* call) const {
     if (!scene.get()) throw std::logic_error(std::string("embree: ") + call + " called before set_scene");
     return scene.get();
@@ -121,6 +128,7 @@ struct EmbreeTracer::Impl {
   EmbreeOptions embree;
   EmbreeDevice device;  // declared before scene, so the scene is released first
   SceneHandle scene;
+  std::optional<RefitTarget> refit;  // with EmbreeOptions::refit: the geometry of `scene`, to move its vertices
   std::optional<tbb::task_arena> arena;  // only with threads > 1; one thread runs the chunks on the caller
 };
 
@@ -129,22 +137,32 @@ EmbreeTracer::EmbreeTracer(const TracerOptions& options, const EmbreeOptions& em
 
 EmbreeTracer::~EmbreeTracer() = default;
 
+std::string_view EmbreeTracer::name() const { return impl_->embree.refit ? "embree-refit" : "embree"; }
+
 void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
   const auto start = Clock::now();
   validate_mesh(mesh, "embree scene");
   if (cancel_requested()) return;  // the previous scene stays (Tracer::set_cancel_flag)
+  if (impl_->refit && impl_->refit->fits(mesh)) {
+    refit_scene(mesh);
+    build_ms_ = ms_since(start);
+    return;
+  }
+  const bool refit = impl_->embree.refit;
   EmbreeDevice& device = impl_->device;
   SceneHandle scene(rtcNewScene(device.get()));  // owned before any check can throw
   require(scene.get(), device, "rtcNewScene");
-  rtcSetSceneFlags(scene.get(), impl_->embree.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-  rtcSetSceneBuildQuality(scene.get(), RTC_BUILD_QUALITY_MEDIUM);
+  rtcSetSceneFlags(scene.get(), RTCSceneFlags((impl_->embree.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE) |
+                                              (refit ? embree_detail::kRefitSceneFlags : RTC_SCENE_FLAG_NONE)));
+  rtcSetSceneBuildQuality(scene.get(), refit ? embree_detail::kRefitSceneQuality : RTC_BUILD_QUALITY_MEDIUM);
+  std::optional<RefitTarget> refit_target;
 
   // An empty mesh is a valid scene that nothing hits: commit it without geometry rather than hand Embree empty
   // buffers.
   if (mesh.triangle_count() > 0) {
     GeometryHandle geometry(rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
     require(geometry.get(), device, "rtcNewGeometry");
-    rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_MEDIUM);
+    rtcSetGeometryBuildQuality(geometry.get(), refit ? embree_detail::kRefitGeometryQuality : RTC_BUILD_QUALITY_MEDIUM);
     // rtcSetNewGeometryBuffer over-allocates vertex buffers so Embree's 16-byte loads of the last float3 stay in
     // bounds (Embree 3 API docs, rtcSetNewGeometryBuffer); a shared buffer would need that padding by hand.
     static_assert(sizeof(Vec3f) == 3 * sizeof(float) && std::is_trivially_copyable_v<Vec3f>);
@@ -157,6 +175,7 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
                             device, "rtcSetNewGeometryBuffer(index)");
     std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     rtcCommitGeometry(geometry.get());
+    if (refit) refit_target.emplace(geometry.get(), static_cast<Vec3f*>(vertices), mesh);
     rtcAttachGeometry(scene.get(), geometry.get());  // the scene takes its own reference; ours goes with `geometry`
     device.throw_if_error("attaching the triangle geometry");
   }
@@ -165,7 +184,7 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
   if (cancel != nullptr) {
     rtcSetSceneProgressMonitorFunction(scene.get(), keep_building, const_cast<std::atomic<bool>*>(cancel));
   }
-  tbb::task_arena(impl_->threads).execute([&] { rtcCommitScene(scene.get()); });
+  impl_->commit(scene.get());
   if (cancel_requested()) {
     // Stopped (RTC_ERROR_CANCELLED, not an error of ours) or finished just as the flag rose: either way the
     // previous scene stays in place (Tracer::set_cancel_flag).
@@ -175,7 +194,27 @@ void EmbreeTracer::set_scene(const TriangleMesh& mesh) {
   device.throw_if_error("rtcCommitScene");
 
   impl_->scene = std::move(scene);
+  impl_->refit = std::move(refit_target);
   build_ms_ = ms_since(start);
+}
+
+void EmbreeTracer::refit_scene(const TriangleMesh& mesh) {
+  // Once the vertices move, the old BVH no longer bounds them: whatever stops the refit, no scene is left.
+  impl_->refit->move_vertices(mesh);
+  impl_->commit(impl_->scene.get());
+  if (cancel_requested()) {
+    impl_->device.clear_error();
+    impl_->refit.reset();
+    impl_->scene.reset();
+    return;
+  }
+  try {
+    impl_->device.throw_if_error("rtcCommitScene (refit)");
+  } catch (...) {
+    impl_->refit.reset();
+    impl_->scene.reset();
+    throw;
+  }
 }
 
 TraceStats EmbreeTracer::trace_closest(const RayStream& rays, HitStream& hits) {

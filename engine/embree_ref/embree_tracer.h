@@ -29,6 +29,11 @@ struct EmbreeOptions {
   /// name an ISA the CPU lacks: Embree would run its kernels anyway and fault). Empty by default. When
   /// DACRT_MAX_ISA is set (simd/cpu_isa.h), ",max_isa=<it>" is appended.
   std::string device_config;
+  /// Embree's dynamic scene (RTC_SCENE_FLAG_DYNAMIC, scene quality LOW, geometry RTC_BUILD_QUALITY_REFIT;
+  /// embree_refit.h): a set_scene whose mesh has the same vertex count and indices as the last one only moves
+  /// the vertices and refits the BVH, the cheapest per-frame update Embree offers for a deforming mesh. Off by
+  /// default: a refitted BVH keeps the first frame's topology and traces slower as the mesh moves from it.
+  bool refit = false;
 };
 
 class EmbreeTracer final : public Tracer {
@@ -43,10 +48,12 @@ class EmbreeTracer final : public Tracer {
   EmbreeTracer(const EmbreeTracer&) = delete;
   EmbreeTracer& operator=(const EmbreeTracer&) = delete;
 
-  std::string_view name() const override { return "embree"; }
+  std::string_view name() const override;
   /// Validates the mesh (SceneError), copies it into Embree buffers and commits a BVH (RTC_BUILD_QUALITY_MEDIUM).
   /// Replaces any previous scene; if anything throws, or the cancel flag (Tracer::set_cancel_flag) stops the
   /// build through Embree's progress monitor, the previous scene stays in place.
+  /// With EmbreeOptions::refit, a mesh of the last one's topology refits instead; a refit that is cancelled or
+  /// fails leaves no scene (its vertices have already moved), so the next set_scene builds anew.
   void set_scene(const TriangleMesh& mesh) override;
   /// Wall time of the last set_scene, validation, copy and commit included.
   double build_ms() const override { return build_ms_; }
@@ -58,6 +65,9 @@ class EmbreeTracer final : public Tracer {
   TraceStats trace_any(const RayStream& rays, OcclusionStream& occluded) override;
 
  private:
+  /// EmbreeOptions::refit with a mesh that fits the built scene: move its vertices, commit (refit).
+  void refit_scene(const TriangleMesh& mesh);
+
   struct Impl;  // owns the RTCDevice and RTCScene (embree_tracer.cpp)
   std::unique_ptr<Impl> impl_;
   double build_ms_ = 0;
