@@ -93,21 +93,12 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
             tracer->set_scene(scene.mesh);
             r = measure(*tracer, rays, options.repeat, hits);
           }
-          r.scene = label.name;
-          r.scene_file = label.file;
-          r.triangles = scene.mesh.triangle_count();
-          r.size = size;
-          r.spp = options.spp;
-          r.kind = kind;
-          r.method = method;
-          r.threads = options.threads;
-          r.build_ms = build_ms[method];
+          label_result(r, label.name, label.file, scene.mesh.triangle_count(), size, kind, method, options,
+                       build_ms[method]);
           if (method == reference) {
             reference_hits = std::move(hits);
           } else {
-            r.reference = reference;
-            const DoubleOracle* judge = triangles_differ(reference_hits, hits) ? &get_oracle() : nullptr;
-            store_counts(compare_hits(rays, reference_hits, hits, judge, tolerance), r);
+            compare_with_reference(rays, reference_hits, hits, reference, get_oracle, tolerance, r);
           }
           log << "  " << label.name << " " << size << " " << std::left << std::setw(9) << kind << " "
               << std::setw(20) << method << std::right << std::fixed << std::setprecision(1) << std::setw(10)

@@ -98,6 +98,10 @@ DynamicRun run_dynamic_benchmark(const BenchOptions& options, std::ostream& log)
     std::unique_ptr<Tracer> primary_tracer = make_bench_tracer("embree", tracer_options);
     primary_tracer->set_scene(scene.mesh);
     std::optional<DoubleOracle> oracle;  // built on first need, for this frame's triangles
+    const auto get_oracle = [&]() -> const DoubleOracle& {
+      if (!oracle) oracle.emplace(scene.mesh);
+      return *oracle;
+    };
     for (const int size : options.sizes) {
       BenchStreams streams(scene, size, options.spp, options.seed);
       for (const std::string& kind : options.kinds) {
@@ -106,22 +110,11 @@ DynamicRun run_dynamic_benchmark(const BenchOptions& options, std::ostream& log)
         HitStream reference_hits, hits;
         for (const std::string& method : order) {
           BenchResult r = measure(*tracers[method], rays, options.repeat, hits);
-          r.scene = run.scene;
-          r.scene_file = path;
-          r.triangles = run.triangles;
-          r.size = size;
-          r.spp = options.spp;
-          r.kind = kind;
-          r.method = method;
-          r.threads = options.threads;
-          r.build_ms = build_ms[method];
+          label_result(r, run.scene, path, run.triangles, size, kind, method, options, build_ms[method]);
           if (method == reference) {
             reference_hits = std::move(hits);
           } else {
-            r.reference = reference;
-            if (triangles_differ(reference_hits, hits) && !oracle) oracle.emplace(scene.mesh);
-            const DoubleOracle* judge = triangles_differ(reference_hits, hits) ? &*oracle : nullptr;
-            store_counts(compare_hits(rays, reference_hits, hits, judge, tolerance), r);
+            compare_with_reference(rays, reference_hits, hits, reference, get_oracle, tolerance, r);
           }
           log << "  frame " << frame << " " << size << " " << std::left << std::setw(8) << kind << " "
               << std::setw(13) << method << std::right << std::fixed << std::setprecision(1) << " build "

@@ -27,6 +27,14 @@ void print_run_header(const dacrt::bench::BenchOptions& options) {
             << options.repeat << "\n";
 }
 
+/// 3 when DACRT methods disagreed (after saying so), else 0.
+int exit_status(size_t dacrt_disagreements) {
+  if (dacrt_disagreements == 0) return 0;
+  std::cout << "WARNING: " << dacrt_disagreements
+            << " DACRT results disagree with the reference DACRT method (see the log above)\n";
+  return 3;
+}
+
 /// dacrt-bench --frames: the dynamic benchmark (dynamic_bench.h). A frame range past the animation's end is
 /// a bad argument (2), found once the file is read.
 int run_dynamic(const dacrt::bench::BenchOptions& options) {
@@ -39,12 +47,7 @@ int run_dynamic(const dacrt::bench::BenchOptions& options) {
       write_dynamic_report(run, options, options.json_path);
       std::cerr << "wrote " << run.frames.size() << " frames to " << options.json_path << "\n";
     }
-    if (run.dacrt_disagreements > 0) {
-      std::cout << "WARNING: " << run.dacrt_disagreements
-                << " DACRT results disagree with the reference DACRT method (see the log above)\n";
-      return 3;
-    }
-    return 0;
+    return exit_status(run.dacrt_disagreements);
   } catch (const std::invalid_argument& e) {
     std::cerr << "dacrt-bench: " << e.what() << "\n" << "run 'dacrt-bench --help' for usage\n";
     return 2;
@@ -80,12 +83,7 @@ int main(int argc, char** argv) {
       write_json_report(run.results, options, options.json_path);
       std::cerr << "wrote " << run.results.size() << " results to " << options.json_path << "\n";
     }
-    if (run.dacrt_disagreements > 0) {
-      std::cout << "WARNING: " << run.dacrt_disagreements
-                << " DACRT results disagree with the reference DACRT method (see the log above)\n";
-      return 3;
-    }
-    return 0;
+    return exit_status(run.dacrt_disagreements);
   } catch (const std::exception& e) {
     std::cerr << "dacrt-bench: " << e.what() << "\n";
     return 1;

@@ -82,6 +82,28 @@ void store_counts(const HitCounts& c, BenchResult& r) {
   r.mismatches = c.mismatches;
 }
 
+void label_result(BenchResult& r, const std::string& scene, const std::optional<std::string>& scene_file,
+                  uint64_t triangles, int size, const std::string& kind, const std::string& method,
+                  const BenchOptions& options, double build_ms) {
+  r.scene = scene;
+  r.scene_file = scene_file;
+  r.triangles = triangles;
+  r.size = size;
+  r.spp = options.spp;
+  r.kind = kind;
+  r.method = method;
+  r.threads = options.threads;
+  r.build_ms = build_ms;
+}
+
+void compare_with_reference(const RayStream& rays, const HitStream& reference_hits, const HitStream& hits,
+                            const std::string& reference, const std::function<const DoubleOracle&()>& oracle,
+                            const HitTolerance& tolerance, BenchResult& r) {
+  r.reference = reference;
+  const DoubleOracle* judge = triangles_differ(reference_hits, hits) ? &oracle() : nullptr;
+  store_counts(compare_hits(rays, reference_hits, hits, judge, tolerance), r);
+}
+
 void prime_memory_for(const RayStream& rays) {
   HugePageBuffer prime;
   prime.reserve(48 * (rays.size() + 64));

@@ -2,10 +2,14 @@
 // One method traced on one stream and measured (cold, then warm), and its hits compared with the reference
 // method's: shared by the static benchmark (bench_runner.h) and the dynamic one (dynamic_bench.h).
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_result.h"
+#include "double_oracle.h"
 #include "hit_comparison.h"
 #include "rays/ray_stream.h"
 #include "trace/tracer.h"
@@ -25,6 +29,19 @@ bool triangles_differ(const HitStream& reference, const HitStream& hits);
 
 /// Copies the five verdict counts into the result.
 void store_counts(const HitCounts& c, BenchResult& r);
+
+/// Fills in what `r` measured: the scene (its name, file and triangle count), the stream (size, options.spp,
+/// kind), the method, options.threads, and the build time of the method's tracer for this scene.
+void label_result(BenchResult& r, const std::string& scene, const std::optional<std::string>& scene_file,
+                  uint64_t triangles, int size, const std::string& kind, const std::string& method,
+                  const BenchOptions& options, double build_ms);
+
+/// Compares `hits` with the reference method's and stores the verdict counts in `r` (with r.reference). The
+/// oracle is asked for only where some ray hits different triangles on both sides (it costs 120 bytes per
+/// triangle to build).
+void compare_with_reference(const RayStream& rays, const HitStream& reference_hits, const HitStream& hits,
+                            const std::string& reference, const std::function<const DoubleOracle&()>& oracle,
+                            const HitTolerance& tolerance, BenchResult& r);
 
 /// Every method's cold call must find the memory system in the same state: the first large allocation of a
 /// stream's size cost the first method up to 3x the setup of the next (Sibenik 2048^2: 810 ms against 264 ms),

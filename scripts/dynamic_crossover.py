@@ -145,7 +145,9 @@ def plot(doc: dict, path: str) -> None:
     import matplotlib.pyplot as plt
 
     kinds = kinds_of(doc)
-    fig, axes = plt.subplots(1, len(kinds), figsize=(6 * len(kinds), 4.6), squeeze=False)
+    from matplotlib.ticker import NullFormatter
+
+    fig, axes = plt.subplots(1, len(kinds), figsize=(6 * len(kinds), 4.6), squeeze=False, sharex=True)
     for ax, kind in zip(axes[0], kinds):
         for method in methods_of(doc):
             rows = sorted((r for r in doc["medians"] if r["kind"] == kind and r["method"] == method),
@@ -157,6 +159,8 @@ def plot(doc: dict, path: str) -> None:
                     xycoords=("data", "axes fraction"), ha="right", va="top", fontsize=8, color="grey")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_minor_formatter(NullFormatter())  # decades only: the minor labels overlap
         ax.set_xlabel("rays per frame")
         ax.set_ylabel("build + trace per frame, ms (median)")
         ax.set_title(f"{doc['scene']}, {kind} rays")
