@@ -49,4 +49,8 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME SeedTableScript COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/seed_table_test.py)
   set_tests_properties(SeedTableScript PROPERTIES LABELS "scripts")
+  # scripts/dynamic_crossover.py (the README's dynamic-scene section): its table and splicing, likewise.
+  add_test(NAME DynamicCrossoverScript
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/dynamic_crossover_test.py)
+  set_tests_properties(DynamicCrossoverScript PROPERTIES LABELS "scripts")
 endif()
