@@ -18,6 +18,7 @@
 #include "dynamic_bench.h"
 #include "dynamic_report_json.h"
 #include "scene/scene_test_support.h"
+#include "support/test_scenes.h"
 
 namespace dacrt::bench {
 namespace {
@@ -118,6 +119,19 @@ TEST(DynamicBench, EveryFrameEveryMethodAgreesAndTheReportIsComplete) {
     EXPECT_TRUE(c["dacrt"] == "afra" || c["dacrt"] == "ours");
     EXPECT_TRUE(c["embree"] == "embree" || c["embree"] == "embree-refit");
   }
+}
+
+TEST(DynamicBench, SkinnedFigureAgreesOnEveryFrame) {
+  const std::string scene = testing::shared_scenes_dir() + "/animated/BrainStem/BrainStem.gltf";
+  if (!std::ifstream(scene)) GTEST_SKIP() << scene << " is absent (../shared/scenes beside the clone)";
+  const BenchOptions options =
+      parse_bench_options({"--scene", scene, "--frames", "0-48:24", "--sizes", "48", "--repeat", "1"});
+  std::ostringstream log;
+  const DynamicRun run = run_dynamic_benchmark(options, log);
+  EXPECT_EQ(run.triangles, 61666u);
+  ASSERT_EQ(run.frames.size(), 3u);
+  EXPECT_EQ(run.dacrt_disagreements, 0u) << log.str();
+  EXPECT_EQ(run.embree_mismatches, 0u) << log.str();
 }
 
 TEST(DynamicBench, FramesPastTheAnimationAreRefusedByName) {
