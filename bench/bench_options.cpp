@@ -128,7 +128,8 @@ void add_options(CLI::App& app, BenchOptions& o, RawArguments& raw) {
       ->option_text("L")
       ->capture_default_str();
   app.add_option("--methods", raw.methods,
-                 "afra, ours, embree, embree-robust (Embree with RTC_SCENE_FLAG_ROBUST), naive,\n"
+                 "afra, ours, embree, embree-robust (Embree with RTC_SCENE_FLAG_ROBUST), embree-refit\n"
+                 "(Embree's dynamic scene, refitted on each --frames frame after the first), naive,\n"
                  "ours-no-split-cost, ours-no-order, ours-no-skip")
       ->option_text("L")
       ->capture_default_str();
