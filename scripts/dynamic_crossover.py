@@ -92,6 +92,22 @@ def crossover_lines(doc: dict, kind: str) -> list[str]:
     return out
 
 
+def goal_lines(doc: dict, kind: str) -> list[str]:
+    """Issue 15's goal, frame by frame: at every size with at most one ray per triangle, how many frames each DACRT
+    method's build + warm trace beat the rebuilding Embree's."""
+    wins: dict = {}
+    for f in doc["frames"]:
+        by = {(r["size"], r["method"]): r for r in f.get("results", []) if r["kind"] == kind}
+        for (size, method), r in by.items():
+            e = by.get((size, "embree"))
+            if method in ("embree", "embree-refit", "embree-robust") or e is None or r["rays"] > doc["triangles"]:
+                continue
+            won, total = wins.get(method, (0, 0))
+            wins[method] = (won + (r["build_ms"] + r["trace_ms"] < e["build_ms"] + e["trace_ms"]), total + 1)
+    return [f"- `{m}` beat `embree`'s rebuild on {won} of {total} (frame, size) pairs with at most one ray per "
+            f"triangle (warm)" for m, (won, total) in wins.items()]
+
+
 def agreement(doc: dict) -> str:
     bad = doc.get("dacrt_disagreements", 0)
     mism = doc.get("embree_mismatches", 0)
@@ -123,6 +139,7 @@ def markdown(doc: dict, plot_link: str | None, commands: list[str]) -> str:
         lines.append("Crossover (rays per frame per triangle below which DACRT's frame is faster):")
         lines.append("")
         lines += crossover_lines(doc, kind)
+        lines += goal_lines(doc, kind)
         lines.append("")
     lines.append(agreement(doc))
     lines.append("")

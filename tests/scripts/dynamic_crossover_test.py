@@ -64,6 +64,23 @@ class DynamicCrossoverTest(unittest.TestCase):
         self.assertNotIn("\nold\n", text)
         self.assertIn("dacrt-bench --frames 0-12:12", text)
 
+    def test_goal_counts_frames_won_at_one_ray_per_triangle_or_fewer(self):
+        doc = report()
+
+        def r(size, method, build, trace, rays):
+            return {"kind": "primary", "size": size, "method": method, "build_ms": build, "trace_ms": trace,
+                    "rays": rays}
+
+        # Frame 0: ours wins at 256 rays (0.26 per triangle); frame 12: it loses. 4096 rays (> 1 per triangle)
+        # do not count.
+        doc["frames"] = [{"frame": 0, "results": [r(16, "ours", 0.1, 1.0, 256), r(16, "embree", 2.0, 0.1, 256),
+                                                   r(64, "ours", 0.1, 9.0, 4096), r(64, "embree", 2.0, 1.0, 4096)]},
+                         {"frame": 12, "results": [r(16, "ours", 0.1, 3.0, 256), r(16, "embree", 2.0, 0.1, 256)]}]
+        self.json.write_text(json.dumps(doc))
+        out = self.run_script()
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("- `ours` beat `embree`'s rebuild on 1 of 2 (frame, size) pairs", out.stdout)
+
     def test_not_a_dynamic_report_is_refused(self):
         self.json.write_text(json.dumps({"machine": {}, "results": []}))
         out = self.run_script()
