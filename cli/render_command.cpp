@@ -14,6 +14,7 @@
 #include "cli/sweep_report.h"
 #include "render/render_statistics_json.h"
 #include "render/renderer.h"
+#include "scene/animated_gltf_scene.h"
 #include "scene/builtin_scenes.h"
 
 namespace dacrt::cli {
@@ -110,7 +111,11 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
     note(options.out_path);
   }
   if (!options.preview_path.empty()) {
-    write_png_preview(options.preview_path, result.color, options.preview_exposure, options.preview_view);
+    if (ends_with_ignoring_case(options.preview_path, ".gif")) {
+      write_animated_gif(options.preview_path, {result.color}, 1.0, options.preview_exposure, options.preview_view);
+    } else {
+      write_png_preview(options.preview_path, result.color, options.preview_exposure, options.preview_view);
+    }
     note(options.preview_path);
   }
   if (!options.stats_path.empty()) {
@@ -143,64 +148,67 @@ void print_summary(const RenderScene& scene, const RenderSettings& s, const Rend
   std::fflush(stdout);
 }
 
-bool ends_with_json(const std::string& path) {
-  if (path.size() < 5) return false;
-  std::string tail = path.substr(path.size() - 5);
-  for (char& c : tail) c = char(std::tolower(uint8_t(c)));
-  return tail == ".json";
-}
-
 }  // namespace
 
 namespace {
 
-/// --frames: each frame loaded at its time and rendered as one job, its outputs named by frame_path(). The
-/// range is checked against the animation before the first frame is rendered.
+/// --frames: the file read once (AnimatedGltfScene), then each frame posed at its time and rendered as one
+/// job, its outputs named by frame_path(). The range is checked against the animation before the first frame
+/// is rendered. A --preview ending in .gif without #### is one animated GIF of the whole sequence.
 int run_frames(const RenderOptions& options) {
   const FrameOptions& f = options.frames;
   if (!output::is_gltf_path(options.scene)) {
     throw std::invalid_argument("--frames: the built-in scene '" + (options.scene.empty() ? std::string("cornell") : options.scene) +
                                 "' has no animation (frames need a .gltf or .glb file with one)");
   }
-  const std::vector<AnimationSummary> animations = list_animations(options.scene);
-  const size_t chosen = choose_animation(animations, f.animation, options.scene);
-  const AnimationSummary& animation = animations[chosen];
-  const std::string name = std::to_string(chosen) + (animation.name.empty() ? "" : " '" + animation.name + "'");
-  const int last_frame = int(std::floor(animation.end * f.fps + 1e-6));
+  AnimatedGltfScene animated(options.scene, f.animation);
+  for (const std::string& warning : animated.scene().warnings) {
+    std::fprintf(stderr, "dacrt-render: warning: %s\n", warning.c_str());
+  }
+  const std::string name = animated.animation_label();
+  const int last_frame = int(std::floor(animated.animation().end * f.fps + 1e-6));
   if (f.last > last_frame) {
     char text[200];
     std::snprintf(text, sizeof text, "--frames: frame %d is at %.4g s, past the end of animation %s (%.4g s: frames 0-%d at --fps %g)",
-                  f.last, f.last / f.fps, name.c_str(), animation.end, last_frame, f.fps);
+                  f.last, f.last / f.fps, name.c_str(), animated.animation().end, last_frame, f.fps);
     throw std::invalid_argument(text);
   }
+  const bool sequence_gif = is_sequence_gif(options.preview_path);
+  std::vector<ImageRGBA> gif_frames;
+  // The file's bytes do not change between frames (it was read once), so neither does its hash.
+  const std::string hash = output::scene_hash(options.scene, animated.scene());
   // Without a camera of the scene's or the user's, the camera that frames the first frame stays for all of
   // them: one framed anew per frame would follow the animation's bounds and shake.
   std::optional<CameraPose> fixed_camera;
   for (const int frame : f.frames()) {
-    RenderSceneOptions scene_options;
-    scene_options.animation_time = frame / f.fps;
-    scene_options.animation = std::to_string(chosen);
+    const double time = frame / f.fps;
     RenderOptions one = options;
     if (fixed_camera) one.settings.camera_pose = fixed_camera;
     one.out_path = frame_path(options.out_path, frame);
     one.stats_path = frame_path(options.stats_path, frame);
-    one.preview_path = frame_path(options.preview_path, frame);
-    std::printf("frame %d (t = %.4g s of animation %s)\n", frame, *scene_options.animation_time, name.c_str());
+    one.preview_path = sequence_gif ? std::string() : frame_path(options.preview_path, frame);
+    std::printf("frame %d (t = %.4g s of animation %s)\n", frame, time, name.c_str());
     std::fflush(stdout);
-    const RenderScene scene = load_scene_with_warnings(options.scene, scene_options);
+    const RenderScene& scene = animated.pose(time);
     if (!fixed_camera && !options.settings.camera_pose && scene.cameras.empty()) {
       fixed_camera = choose_camera(scene, options.settings);
       one.settings.camera_pose = fixed_camera;
       print_camera(scene, one.settings);
     }
-    const std::string hash = output::scene_hash(options.scene, scene);
-    const RenderResult result = render_with_progress(scene, one.settings, options.progress, "dacrt-render:");
+    RenderResult result = render_with_progress(scene, one.settings, options.progress, "dacrt-render:");
     ImageMetadata extra;
     extra.ints = {{"dacrt/frame", frame}};
-    extra.floats = {{"dacrt/animationTime", float(*scene_options.animation_time)}};
+    extra.floats = {{"dacrt/animationTime", float(time)}};
     extra.strings = {{"dacrt/animation", name}};
-    const std::string written = write_outputs(one, scene, hash, one.settings, result, std::nullopt, extra);
+    std::string written = write_outputs(one, scene, hash, one.settings, result, std::nullopt, extra);
+    if (sequence_gif) gif_frames.push_back(std::move(result.color));
     print_summary(scene, one.settings, result, std::nullopt, written);
+  }
+  if (sequence_gif) {
+    // Shown at the rate the frames sample the animation, so the GIF plays in the animation's own time.
+    write_animated_gif(options.preview_path, gif_frames, f.fps / f.step, options.preview_exposure, options.preview_view);
+    std::printf("wrote %s (%zu frames at %.4g fps)\n", options.preview_path.c_str(), gif_frames.size(), f.fps / f.step);
+    std::fflush(stdout);
   }
   return 0;
 }
@@ -254,7 +262,7 @@ int run_sweep_command(const RenderOptions& options) {
       [](const std::string& line) { std::fprintf(stderr, "dacrt-render: sweep %s\n", line.c_str()); },
       [] { return !interrupt_requested(); });
   for (const std::string& path : sweep.outputs) {
-    output::write_text_file(path, ends_with_json(path) ? sweep_json(table) : sweep_csv(table));
+    output::write_text_file(path, ends_with_ignoring_case(path, ".json") ? sweep_json(table) : sweep_csv(table));
   }
   std::printf("%s: %zu renders (%zu spp values x %d bounce settings x %zu methods) against a %s reference\n",
               scene->name.c_str(), table.rows.size(), sweep_spp_series(sweep.spp_max).size(), sweep.bounces_max + 1,

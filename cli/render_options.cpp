@@ -25,12 +25,6 @@ constexpr int kMaxImageSize = 16384, kMaxSpp = 65536, kMaxBounces = 64;
 // The renderer's ceiling on width * height * spp, the most --max-samples may ask for.
 constexpr uint64_t kMaxPixelSamples = uint64_t(kMaxImageSize) * kMaxImageSize * kMaxSpp;
 
-bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
-  if (text.size() < suffix.size()) return false;
-  return std::equal(suffix.begin(), suffix.end(), text.end() - suffix.size(),
-                    [](char a, char b) { return std::tolower(uint8_t(a)) == std::tolower(uint8_t(b)); });
-}
-
 /// A file name, not empty, ending in one of `suffixes` (none: any name).
 CLI::Validator file_name(std::vector<std::string> suffixes = {}) {
   return CLI::Validator(
@@ -166,8 +160,8 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
               "the scene's camera I (0-based); -1 = its first, or a camera framing the scene")
       ->group(job);
   app.add_option("--environment", raw.environment,
-                 "constant environment radiance R,G,B, linear (or one grey value; default 0), or auto: a white sky\n"
-                 "(radiance 1) where nothing in the scene emits light, else none")
+                 "constant environment radiance R,G,B, linear (or one grey value; 0: black), or auto (the default\n"
+                 "without --environment-map): a white sky (radiance 1) where nothing in the scene emits light, else none")
       ->option_text("R,G,B")
       ->group(job);
   app.add_option("--environment-map", s.environment_map,
@@ -231,8 +225,9 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
       ->check(file_name())
       ->option_text("F")
       ->group(files);
-  app.add_option("--preview", o.preview_path, "a tone-mapped sRGB PNG")
-      ->check(file_name({".png"}))
+  app.add_option("--preview", o.preview_path,
+                 "a tone-mapped sRGB PNG; with --frames, a .gif without #### is one animated GIF of them all")
+      ->check(file_name({".png", ".gif"}))
       ->option_text("F")
       ->group(files);
   app.add_option("--view", raw.view,
@@ -316,6 +311,16 @@ void resolve_camera(const CLI::App& app, const RawArguments& raw, RenderSettings
 
 /// "16384 x 16384 x 65536 = 1.76e+13"
 }  // namespace
+
+bool ends_with_ignoring_case(const std::string& text, const std::string& suffix) {
+  if (text.size() < suffix.size()) return false;
+  return std::equal(suffix.begin(), suffix.end(), text.end() - suffix.size(),
+                    [](char a, char b) { return std::tolower(uint8_t(a)) == std::tolower(uint8_t(b)); });
+}
+
+bool is_sequence_gif(const std::string& path) {
+  return ends_with_ignoring_case(path, ".gif") && path.find('#') == std::string::npos;
+}
 
 std::string frame_path(const std::string& pattern, int frame) {
   const size_t begin = pattern.find('#');
@@ -419,13 +424,17 @@ void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions&
     throw std::invalid_argument("--fps: " + std::to_string(f.fps) + " is outside (0, 1000]");
   }
   f.first = first, f.last = last, f.step = step;
+  if (is_sequence_gif(o.preview_path) && f.fps / step > 100) {
+    throw std::invalid_argument("--preview: a GIF shows at most 100 frames per second, and --fps / the step of --frames is " +
+                                std::to_string(f.fps / step));
+  }
   if (o.sweep.enabled) throw std::invalid_argument("--frames is not valid with --sweep");
   if (!o.reference_path.empty()) throw std::invalid_argument("--reference is not valid with --frames (one reference, many frames)");
   if (f.frames().size() > 1) {
     for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"--out", &o.out_path},
                                        {"--stats", &o.stats_path},
                                        {"--preview", &o.preview_path}}) {
-      if (!path->empty() && path->find('#') == std::string::npos) {
+      if (!path->empty() && path->find('#') == std::string::npos && !(path == &o.preview_path && is_sequence_gif(*path))) {
         throw std::invalid_argument(std::string(option) + ": '" + *path + "' has no #### for the frame number, so " +
                                     "every frame would overwrite it");
       }
@@ -470,6 +479,10 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     } else {
       o.settings.environment = parse_environment("--environment", raw.environment);
     }
+  } else if (o.settings.environment_map.empty()) {
+    // A glTF file with no light of its own (most sample models, which viewers show under a sky) is lit by
+    // the white sky instead of rendering black; the statistics and a warning say so. --environment 0: black.
+    o.settings.environment_auto = true;
   }
   if (app.count("--view")) {
     try {

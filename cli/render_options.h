@@ -37,6 +37,11 @@ struct FrameOptions {
 /// `pattern` with its first run of '#' replaced by `frame`, zero-padded to the run's length (frame.####.exr ->
 /// frame.0012.exr); unchanged when it has none.
 std::string frame_path(const std::string& pattern, int frame);
+/// Whether `text` ends in `suffix`, ASCII letters compared without case (file extensions).
+bool ends_with_ignoring_case(const std::string& text, const std::string& suffix);
+/// A --preview that names one animated GIF of a whole --frames sequence: it ends in .gif (any case) and has no
+/// '#' for a frame number. (Without --frames, or with ####, a .gif preview holds one frame.)
+bool is_sequence_gif(const std::string& path);
 
 struct RenderOptions {
   std::string scene;           ///< file or built-in name; empty: the built-in Cornell box

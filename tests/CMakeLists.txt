@@ -23,6 +23,8 @@ gtest_discover_tests(dacrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "engine"
 target_link_libraries(dacrt_tests PRIVATE dacrt::render dacrt::cli dacrt::command_line)
 # The skinning tests evaluate the glTF formula on the files themselves, through tinygltf's model.
 target_link_libraries(dacrt_tests PRIVATE TinyGLTF::TinyGLTF)
+# The GIF tests read every frame of an animation back, which image_io.h (first image only) does not.
+target_link_libraries(dacrt_tests PRIVATE OpenImageIO::OpenImageIO)
 add_dependencies(dacrt_tests dacrt-render dacrt-merge)
 target_compile_definitions(dacrt_tests PRIVATE
   DACRT_RENDER_EXE="$<TARGET_FILE:dacrt-render>"

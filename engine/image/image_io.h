@@ -62,6 +62,13 @@ void write_exr(const std::string& path, const ImageRGBA& color, const std::vecto
 void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops = 0.f,
                        ViewTransform view = ViewTransform::standard);
 
+/// An animated GIF of a frame sequence, each frame tone-mapped as write_png_preview does (then quantised to
+/// GIF's 256 colours by OpenImageIO), shown at `fps` frames per second (GIF rounds each frame's delay to
+/// 1/100 s) and looping for ever. Every frame must have frame 0's size. Atomic like write_exr. Throws
+/// ImageError (no frames, sizes that differ, a writer error) and std::invalid_argument (fps outside (0, 100]).
+void write_animated_gif(const std::string& path, const std::vector<ImageRGBA>& frames, double fps,
+                        float exposure_stops = 0.f, ViewTransform view = ViewTransform::standard);
+
 /// Reads back an EXR's attributes (for tests and for --reference checks): every string, int and float attribute.
 ImageMetadata read_image_metadata(const std::string& path);
 

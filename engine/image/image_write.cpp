@@ -1,4 +1,5 @@
-// The writing half of image_io.h: float EXR with AOV layers and metadata, and the tone-mapped PNG preview.
+// The writing half of image_io.h: float EXR with AOV layers and metadata, the tone-mapped PNG preview, and the
+// animated GIF of a frame sequence.
 
 #include <OpenImageIO/imageio.h>
 
@@ -96,18 +97,28 @@ void write_exr(const std::string& path, const ImageRGBA& color, const std::vecto
   });
 }
 
-void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops, ViewTransform view) {
-  if (!std::isfinite(exposure_stops))
-    throw std::invalid_argument("write_png_preview: the exposure must be finite, got " +
-                                std::to_string(exposure_stops));
-  require_valid_image(linear, "the image", "cannot write '" + path + "'");
-  const float scale = std::exp2(exposure_stops);
+namespace {
 
+/// The preview's 8-bit sRGB RGBA bytes of linear radiance (exposure in stops, then the view transform).
+std::vector<uint8_t> preview_bytes(const ImageRGBA& linear, float exposure_stops, ViewTransform view,
+                                   const char* caller) {
+  if (!std::isfinite(exposure_stops))
+    throw std::invalid_argument(std::string(caller) + ": the exposure must be finite, got " +
+                                std::to_string(exposure_stops));
+  const float scale = std::exp2(exposure_stops);
   std::vector<uint8_t> bytes(4 * linear.pixel_count());
   for (size_t p = 0; p < linear.pixel_count(); ++p) {
     for (int c = 0; c < 3; ++c) bytes[4 * p + c] = preview_byte(linear.pixels[4 * p + c], scale, view);
     bytes[4 * p + 3] = 255;  // a preview is opaque: the renderer's alpha is coverage, not for display
   }
+  return bytes;
+}
+
+}  // namespace
+
+void write_png_preview(const std::string& path, const ImageRGBA& linear, float exposure_stops, ViewTransform view) {
+  require_valid_image(linear, "the image", "cannot write '" + path + "'");
+  const std::vector<uint8_t> bytes = preview_bytes(linear, exposure_stops, view, "write_png_preview");
 
   OIIO::ImageSpec spec(linear.width, linear.height, 4, OIIO::TypeUInt8);
   spec.alpha_channel = 3;
@@ -116,6 +127,49 @@ void write_png_preview(const std::string& path, const ImageRGBA& linear, float e
   spec.attribute("oiio:ColorSpace", "sRGB");
   write_file_atomically(path, [&](const std::string& temporary) {
     write_with_oiio("png", path, temporary, spec, OIIO::TypeUInt8, bytes.data());
+  });
+}
+
+void write_animated_gif(const std::string& path, const std::vector<ImageRGBA>& frames, double fps,
+                        float exposure_stops, ViewTransform view) {
+  const std::string context = "cannot write '" + path + "'";
+  if (frames.empty()) throw ImageError(context + ": an animation needs at least one frame");
+  if (!std::isfinite(fps) || fps <= 0 || fps > 100)
+    throw std::invalid_argument("write_animated_gif: the frame rate must be in (0, 100] frames per second, got " +
+                                std::to_string(fps));
+  std::vector<std::vector<uint8_t>> bytes;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const std::string what = "frame " + std::to_string(f);
+    require_valid_image(frames[f], what, context);
+    if (frames[f].width != frames[0].width || frames[f].height != frames[0].height)
+      throw ImageError(context + ": " + what + " is " + std::to_string(frames[f].width) + "x" +
+                       std::to_string(frames[f].height) + ", frame 0 is " + std::to_string(frames[0].width) + "x" +
+                       std::to_string(frames[0].height));
+    bytes.push_back(preview_bytes(frames[f], exposure_stops, view, "write_animated_gif"));
+  }
+  // GIF stores each frame's delay in hundredths of a second; OpenImageIO's writer takes it as a rational frame
+  // rate (FramesPerSecond) and rounds. Loop count 0 loops for ever, as a turntable or walk cycle should.
+  OIIO::ImageSpec spec(frames[0].width, frames[0].height, 4, OIIO::TypeUInt8);
+  spec.alpha_channel = 3;
+  const int fps_hundredths = std::max(1, int(std::lround(fps * 100)));
+  const int rational[2] = {fps_hundredths, 100};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rational);
+  spec.attribute("gif:LoopCount", 0);
+  const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  write_file_atomically(path, [&](const std::string& temporary) {
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("gif");
+    if (!out) throw ImageError(context + ": no OpenImageIO writer for gif: " + reason(OIIO::geterror()));
+    if (!out->open(temporary, int(specs.size()), specs.data())) throw ImageError(context + ": " + reason(out->geterror()));
+    for (size_t f = 0; f < frames.size(); ++f) {
+      const bool ok = (f == 0 || out->open(temporary, specs[f], OIIO::ImageOutput::AppendSubimage)) &&
+                      out->write_image(OIIO::TypeUInt8, bytes[f].data());
+      if (!ok) {
+        const std::string why = reason(out->geterror());
+        out->close();
+        throw ImageError(context + ": frame " + std::to_string(f) + ": " + why);
+      }
+    }
+    if (!out->close()) throw ImageError(context + ": " + reason(out->geterror()));
   });
 }
 

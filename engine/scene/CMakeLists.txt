@@ -27,6 +27,7 @@ target_sources(dacrt_scene PRIVATE
   gltf_materials.cpp
   gltf_lights.cpp
   gltf_render_scene_loader.cpp
+  animated_gltf_scene.cpp
   gltf_ignored_features.cpp
   builtin_scenes.cpp
 )

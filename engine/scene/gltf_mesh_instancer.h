@@ -59,6 +59,12 @@ class MeshInstancer {
   void add_instance(size_t mesh_index, const Mat4d& world, const std::vector<Mat4d>* joint_matrices = nullptr,
                     const std::vector<float>* morph_weights = nullptr);
   TriangleMesh take() { return std::move(mesh_); }
+  /// Starts the next pose of the same file (AnimatedGltfScene): the output is emptied, the meshes already read
+  /// and checked stay cached, so a frame re-evaluates transforms, skins and morphs without decoding accessors.
+  void clear_output() {
+    mesh_ = {};
+    shading_ = {};
+  }
   Shading take_shading() { return std::move(shading_); }
 
   /// 2^28 triangles (3 GiB of indices): far beyond the scenes this service is for, and far below 2^32

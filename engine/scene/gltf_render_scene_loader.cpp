@@ -14,6 +14,7 @@
 #include "scene/gltf_mesh_instancer.h"
 #include "scene/gltf_model_file.h"
 #include "scene/gltf_scene_graph.h"
+#include "scene/gltf_scene_assembly.h"
 #include "scene/gltf_skins.h"
 #include "scene/gltf_textures.h"
 
@@ -63,66 +64,90 @@ void warn_about_missing_uv_sets(RenderScene& scene, const std::string& path) {
 
 }  // namespace
 
-RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options) {
-  const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
-  std::optional<std::vector<std::optional<gltf::Mat4d>>> pose;
-  std::optional<std::vector<std::optional<std::vector<float>>>> morph_weights;
-  if (options.animation_time) {
-    if (!std::isfinite(*options.animation_time)) throw SceneError(path + ": the animation time is not finite");
-    const std::vector<gltf::Animation> animations = gltf::read_animations(model, path);
-    std::vector<std::string> names;
-    for (const gltf::Animation& a : animations) names.push_back(a.name);
-    const size_t chosen = gltf::find_animation(names, options.animation.empty() ? "0" : options.animation, path);
-    pose = gltf::animated_local_transforms(model, animations[chosen], *options.animation_time);
-    morph_weights = gltf::animated_morph_weights(model, animations[chosen], *options.animation_time);
-  }
-  const gltf::SceneInstances instances = gltf::collect_scene_instances(model, path, pose ? &*pose : nullptr);
+namespace gltf {
 
-  RenderScene scene;
-  scene.name = std::filesystem::path(path).stem().string();
-  scene.source = path;
-  warn_about_extensions(model, path, scene.warnings);
-  gltf::warn_about_ignored_core_features(model, path, scene.warnings, options.animation_time.has_value());
+AnimationPose animation_pose(const tinygltf::Model& model, const Animation& animation, double seconds,
+                             const std::string& source) {
+  if (!std::isfinite(seconds)) throw SceneError(source + ": the animation time is not finite");
+  return {animated_local_transforms(model, animation, seconds), animated_morph_weights(model, animation, seconds)};
+}
 
-  gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
-                                options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
-                                                               : gltf::MeshInstancer::MissingNormals::flat);
-  gltf::add_mesh_instances(model, path, instances, instancer, morph_weights ? &*morph_weights : nullptr);
+std::vector<int> place_posed_parts(const tinygltf::Model& model, const std::string& source, MeshInstancer& instancer,
+                                   const AnimationPose* pose, RenderScene& scene, std::vector<std::string>& warnings) {
+  const SceneInstances instances = collect_scene_instances(model, source, pose ? &pose->transforms : nullptr);
+  instancer.clear_output();
+  add_mesh_instances(model, source, instances, instancer, pose ? &pose->weights : nullptr);
   scene.mesh = instancer.take();
-  gltf::check_scene_mesh(scene.mesh, path);
-  gltf::MeshInstancer::Shading shading = instancer.take_shading();
+  check_scene_mesh(scene.mesh, source);
+  MeshInstancer::Shading shading = instancer.take_shading();
   scene.normals = std::move(shading.normals);
   scene.uvs = std::move(shading.uvs);
   scene.extra_uvs = std::move(shading.extra_uvs);
   scene.colors = std::move(shading.colors);
   scene.tangents = std::move(shading.tangents);
   scene.cull_back_faces = true;  // glTF 2.0 "Double Sided": counter-clockwise winding is the front
-  scene.warnings.insert(scene.warnings.end(), shading.warnings.begin(), shading.warnings.end());
+  warnings.insert(warnings.end(), shading.warnings.begin(), shading.warnings.end());
 
-  gltf::TextureTable textures(model, path, scene.warnings, options.textures);
+  scene.lights.clear();
+  for (const LightNode& node : instances.lights) {
+    if (auto light = read_light(model, node, source, warnings)) scene.lights.push_back(std::move(*light));
+  }
+  scene.cameras.clear();
+  const BBox3f bounds = scene.mesh.bounds();
+  for (const CameraNode& node : instances.cameras) scene.cameras.push_back(camera_pose(model, node, bounds, source));
+  return std::move(shading.triangle_material);
+}
+
+void add_materials(const tinygltf::Model& model, const std::string& source, const TextureLimits& limits,
+                   const std::vector<int>& file_material, RenderScene& scene) {
+  TextureTable textures(model, source, scene.warnings, limits);
   for (size_t m = 0; m < model.materials.size(); ++m) {
-    scene.materials.push_back(gltf::read_material(model, m, textures, path, scene.warnings));
+    scene.materials.push_back(read_material(model, m, textures, source, scene.warnings));
   }
   scene.textures = textures.decode(scene.materials);
-  warn_about_missing_uv_sets(scene, path);
+  warn_about_missing_uv_sets(scene, source);
 
   // Primitives without a material share one default, appended after the file's so that indices match the file.
   const auto default_index = static_cast<uint32_t>(scene.materials.size());
   bool default_used = false;
-  scene.triangle_material.reserve(shading.triangle_material.size());
-  for (int material : shading.triangle_material) {
+  scene.triangle_material.clear();
+  scene.triangle_material.reserve(file_material.size());
+  for (int material : file_material) {
     default_used |= material < 0;
     scene.triangle_material.push_back(material < 0 ? default_index : uint32_t(material));
   }
   if (default_used) scene.materials.push_back(default_material());
+}
 
-  for (const gltf::LightNode& node : instances.lights) {
-    if (auto light = gltf::read_light(model, node, path, scene.warnings)) scene.lights.push_back(std::move(*light));
+void warn_about_file(const tinygltf::Model& model, const std::string& source, bool animated, RenderScene& scene) {
+  warn_about_extensions(model, source, scene.warnings);
+  warn_about_ignored_core_features(model, source, scene.warnings, animated);
+}
+
+}  // namespace gltf
+
+RenderScene load_render_scene(const std::string& path, const RenderSceneOptions& options) {
+  const tinygltf::Model model = gltf::read_gltf_model(path, gltf::ImageBytes::keep_encoded);
+  std::optional<gltf::AnimationPose> pose;
+  if (options.animation_time) {
+    const std::vector<gltf::Animation> animations = gltf::read_animations(model, path);
+    std::vector<std::string> names;
+    for (const gltf::Animation& a : animations) names.push_back(a.name);
+    const size_t chosen = gltf::find_animation(names, options.animation.empty() ? "0" : options.animation, path);
+    pose = gltf::animation_pose(model, animations[chosen], *options.animation_time, path);
   }
-  const BBox3f bounds = scene.mesh.bounds();
-  for (const gltf::CameraNode& node : instances.cameras) {
-    scene.cameras.push_back(gltf::camera_pose(model, node, bounds, path));
-  }
+  RenderScene scene;
+  scene.name = std::filesystem::path(path).stem().string();
+  scene.source = path;
+  gltf::warn_about_file(model, path, options.animation_time.has_value(), scene);
+  gltf::MeshInstancer instancer(model, path, gltf::MeshInstancer::Attributes::shading,
+                                options.smooth_missing_normals ? gltf::MeshInstancer::MissingNormals::smooth
+                                                               : gltf::MeshInstancer::MissingNormals::flat);
+  std::vector<std::string> placement_warnings;
+  const std::vector<int> file_material =
+      gltf::place_posed_parts(model, path, instancer, pose ? &*pose : nullptr, scene, placement_warnings);
+  scene.warnings.insert(scene.warnings.end(), placement_warnings.begin(), placement_warnings.end());
+  gltf::add_materials(model, path, options.textures, file_material, scene);
   return scene;
 }
 

@@ -54,8 +54,8 @@ struct RenderSceneOptions {
   TextureLimits textures;
   /// Pose the nodes as animation `animation` (an index or a name; empty: the first) has them at this time in
   /// seconds (held before its first keyframe and after its last). Unset: the nodes' static transforms. Node
-  /// translation, rotation and scale channels move meshes, cameras and lights; skins and morph weights are
-  /// not applied yet (a warning says so).
+  /// translation, rotation and scale channels move meshes, cameras and lights; skins and morph weights deform
+  /// meshes. (For many frames of one file, AnimatedGltfScene reads it once.)
   std::optional<double> animation_time;
   std::string animation;
 };

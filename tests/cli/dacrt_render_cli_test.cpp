@@ -282,10 +282,10 @@ std::string unlit_quad(const TempDir& dir) {
   return w.write_embedded(dir, "unlit.gltf");
 }
 
-TEST(DacrtRenderCli, UnlitScenesWarnOnStderrAndEnvironmentAutoLightsThem) {
+TEST(DacrtRenderCli, UnlitScenesAreLitByTheAutoSkyByDefaultAndWarnWhenBlack) {
   TempDir dir;
   const std::string scene = unlit_quad(dir);
-  std::vector<std::string> dark = small_job({"--out", "dark.exr", "--preview", "dark.png"});
+  std::vector<std::string> dark = small_job({"--out", "dark.exr", "--preview", "dark.png", "--environment", "0"});
   dark.insert(dark.begin(), scene);
   const CliRun black = run_cli(dir, dark);
   ASSERT_EQ(black.exit_status, 0) << black.err;
@@ -296,8 +296,8 @@ TEST(DacrtRenderCli, UnlitScenesWarnOnStderrAndEnvironmentAutoLightsThem) {
   for (size_t i = 0; i < dark_image.pixels.size(); i += 4) brightest = std::max(brightest, dark_image.pixels[i]);
   EXPECT_EQ(brightest, 0.f);
 
-  std::vector<std::string> sky = small_job({"--out", "sky.exr", "--preview", "sky.png", "--environment", "auto",
-                                            "--stats", "sky.json"});
+  // The default (no --environment) is auto: a glTF model without lights is shown under the white sky.
+  std::vector<std::string> sky = small_job({"--out", "sky.exr", "--preview", "sky.png", "--stats", "sky.json"});
   sky.insert(sky.begin(), scene);
   const CliRun lit = run_cli(dir, sky);
   ASSERT_EQ(lit.exit_status, 0) << lit.err;

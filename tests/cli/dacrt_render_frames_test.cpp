@@ -2,9 +2,12 @@
 // EXR per frame named by its ####, each posed at frame / fps seconds and saying so in its header; ranges that
 // are inverted, past the animation's end or for a scene without one are refused naming the problem.
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,6 +76,37 @@ TEST(DacrtRenderFrames, EachFrameIsPosedAtItsTimeAndNamedByItsNumber) {
   EXPECT_NE(run.out.find("frame 2 (t = 2 s of animation 0 'slide')"), std::string::npos) << run.out;
 }
 
+TEST(DacrtRenderFrames, AGifPreviewWithoutHashesHoldsTheWholeSequence) {
+  TempDir dir;
+  const std::string scene = sliding_quad(dir);
+  const CliRun run = run_cli(dir, frame_job(scene, {"--frames", "0-4:2", "--fps", "2", "--preview", "slide.gif",
+                                                    "--out", "f.#.exr"}));
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  EXPECT_NE(run.out.find("wrote slide.gif (3 frames at 1 fps)"), std::string::npos) << run.out;
+  // The grey quad (base colour 0.8) slides right across the white sky from one GIF frame to the next.
+  std::unique_ptr<OIIO::ImageInput> gif = OIIO::ImageInput::open(dir.file("slide.gif"));
+  ASSERT_TRUE(gif) << OIIO::geterror();
+  int frames = 0;
+  double previous = -1;
+  for (; gif->seek_subimage(frames, 0); ++frames) {
+    const OIIO::ImageSpec& spec = gif->spec();
+    ASSERT_EQ(spec.width, 24);
+    ASSERT_EQ(spec.height, 8);
+    std::vector<uint8_t> rgba(size_t(spec.width) * size_t(spec.height) * 4);
+    ASSERT_TRUE(gif->read_image(frames, 0, 0, 4, OIIO::TypeUInt8, rgba.data())) << gif->geterror();
+    double sum = 0, n = 0;
+    for (int p = 0; p < spec.width * spec.height; ++p)
+      if (rgba[4 * size_t(p)] < 245) sum += p % spec.width, ++n;
+    ASSERT_GT(n, 0) << "GIF frame " << frames << " shows no quad";
+    EXPECT_GT(sum / n, previous) << "GIF frame " << frames;
+    previous = sum / n;
+  }
+  EXPECT_EQ(frames, 3);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("f.2.exr")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("f.4.exr")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("slide.png")));
+}
+
 TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
   TempDir dir;
   const std::string scene = sliding_quad(dir);
@@ -84,6 +118,8 @@ TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
       {{"--frames", "a-b", "--out", "f.#.exr"}, "--frames: expected A-B or A-B:STEP"},
       {{"--frames", "0-1", "--animation", "run", "--out", "f.#.exr"}, "no animation 'run' (the file has 0 'slide')"},
       {{"--fps", "30", "--out", "f.exr"}, "--fps needs --frames"},
+      {{"--frames", "0-1", "--preview", "f.jpg"}, "--preview: 'f.jpg' must end in .png or .gif"},
+      {{"--frames", "0-1", "--fps", "400", "--preview", "f.gif"}, "--preview: a GIF shows at most 100 frames per second"},
   };
   for (const auto& [more, message] : cases) {
     const CliRun run = run_cli(dir, frame_job(scene, more));

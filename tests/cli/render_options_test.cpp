@@ -69,8 +69,12 @@ TEST(RenderOptions, DefaultsAndEveryJobOption) {
   const unsigned cpus = std::thread::hardware_concurrency();
   EXPECT_EQ(d.settings.threads, cpus == 0 ? 1 : int(cpus));
   EXPECT_EQ(parse_render_options({"--out", "x.exr", "--environment", "0.25"}).settings.environment.y, 0.25f);
-  EXPECT_FALSE(d.settings.environment_auto);
+  // Without --environment, a scene with no light of its own is lit by the white sky (auto); an explicit value
+  // or an environment map turns that off.
+  EXPECT_TRUE(d.settings.environment_auto);
   EXPECT_TRUE(parse_render_options({"--out", "x.exr", "--environment", "auto"}).settings.environment_auto);
+  EXPECT_FALSE(parse_render_options({"--out", "x.exr", "--environment", "0"}).settings.environment_auto);
+  EXPECT_FALSE(parse_render_options({"--out", "x.exr", "--environment-map", "sky.hdr"}).settings.environment_auto);
   EXPECT_EQ(d.preview_view, ViewTransform::standard);
   EXPECT_EQ(parse_render_options({"--out", "x.exr", "--view", "filmic"}).preview_view, ViewTransform::filmic);
 }

@@ -1,6 +1,7 @@
 """Rendering on a Ray cluster: one render cut into sample ranges (one task each, merged exactly by dacrt-merge),
-or a `dacrt compare` scene set with every job a task. Needs the `ray` extra (pip install 'dacrt[ray]') on the
-driver and on every node, with dacrt-render on each node and dacrt-merge on the driver.
+a frame sequence with every frame a task, or a `dacrt compare` scene set with every job a task. Needs the `ray`
+extra (pip install 'dacrt[ray]') on the driver and on every node, with dacrt-render on each node and dacrt-merge
+on the driver.
 
     from dacrt.distributed import connected, render
     with connected("auto"):                         # or a cluster's HOST:PORT / ray://HOST:10001
@@ -9,6 +10,7 @@ driver and on every node, with dacrt-render on each node and dacrt-merge on the 
 
 from ._cluster import ClusterInfo, DistributedError, cluster_info, connected
 from ._compare import RayRunner
+from ._frames import DistributedFrames, FrameRange, frame_path, render_frames
 from ._merge import MergeError, find_merge_program, merge_parts
 from ._render import DEFAULT_SPP, DistributedRender, PartTiming, TaskOptions, render, sample_ranges
 from ._scene import BUILTIN_SCENES, SceneError, ScenePackage, package_scene
@@ -19,6 +21,8 @@ __all__ = [
     "DEFAULT_SPP",
     "ClusterInfo",
     "DistributedError",
+    "DistributedFrames",
+    "FrameRange",
     "DistributedRender",
     "MergeError",
     "NodeInfo",
@@ -31,9 +35,11 @@ __all__ = [
     "cluster_info",
     "connected",
     "find_merge_program",
+    "frame_path",
     "merge_parts",
     "package_scene",
     "render",
     "render_arguments",
+    "render_frames",
     "sample_ranges",
 ]

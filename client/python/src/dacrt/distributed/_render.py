@@ -73,12 +73,17 @@ class Submitted:
 
 
 def submit(
-    scene: Any, arguments: list[str], sample_range: tuple[int, int] | None, label: str, options: TaskOptions
+    scene: Any,
+    arguments: list[str],
+    sample_range: tuple[int, int] | None,
+    label: str,
+    options: TaskOptions,
+    preview: bool = False,
 ) -> Submitted:
     """One dacrt-render task (``scene``: the ObjectRef of a ScenePackage)."""
     ref = _remote().options(
         num_cpus=options.cpus, max_retries=options.max_retries, retry_exceptions=False, name=f"dacrt-render {label}"
-    ).remote(scene, arguments, sample_range, options.render_program, label)
+    ).remote(scene, arguments, sample_range, options.render_program, label, preview)
     return Submitted(ref=ref, label=label, sample_range=sample_range, submitted_at=time.time())
 
 

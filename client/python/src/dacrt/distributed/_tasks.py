@@ -46,6 +46,8 @@ class TaskResult:
     started_at: float
     process_started_at: float
     process_ended_at: float
+    #: the tone-mapped PNG preview, when the task was asked for one (a frame of a sequence)
+    preview: bytes | None = None
 
 
 def render_arguments(job: RenderJob, threads: int) -> list[str]:
@@ -74,6 +76,10 @@ def render_arguments(job: RenderJob, threads: int) -> list[str]:
     elif environment is not None and environment.radiance is not None:
         r = environment.radiance
         args += ["--environment", f"{r.x},{r.y},{r.z}"]
+    else:
+        # The service's default is a black environment; dacrt-render's own is auto (a white sky for a scene
+        # without lights), so say black, or the two would render different images of one job.
+        args += ["--environment", "0"]
     if job.aovs:
         args.append("--aovs")
     return args
@@ -98,9 +104,11 @@ def run_dacrt_render(
     sample_range: tuple[int, int] | None,
     program: str | None,
     label: str,
+    preview: bool = False,
 ) -> TaskResult:
     """The body of a task: runs ``program`` (else $DACRT_RENDER_EXE, a build/cli/dacrt-render above the
-    working folder or this package, or dacrt-render on PATH, as found on this node)."""
+    working folder or this package, or dacrt-render on PATH, as found on this node); with ``preview``, also
+    answers its PNG preview."""
     started_at = time.time()
     node = this_node()
     where = f"task {label} on {node.describe()}"
@@ -116,6 +124,8 @@ def run_dacrt_render(
                    str(work / "part.json")]  # fmt: skip
         if sample_range is not None:
             command += ["--sample-begin", str(sample_range[0]), "--sample-count", str(sample_range[1])]
+        if preview:
+            command += ["--preview", str(work / "part.png")]
         process_started_at = time.time()
         try:
             done = subprocess.run(command, capture_output=True, text=True, cwd=work, check=False)
@@ -129,4 +139,5 @@ def run_dacrt_render(
             label=label, sample_range=sample_range, node=node,
             exr=(work / "part.exr").read_bytes(), stats=(work / "part.json").read_bytes(),
             started_at=started_at, process_started_at=process_started_at, process_ended_at=process_ended_at,
+            preview=(work / "part.png").read_bytes() if preview else None,
         )  # fmt: skip
