@@ -4,43 +4,31 @@
 #include <stdexcept>
 
 #include "render/renderer.h"
-#include "scene/builtin_scenes.h"
+#include "scene/animated_gltf_scene.h"
 
 namespace dacrt::bench {
 
 struct AnimatedScenePoser::State {
-  std::string path;
-  std::vector<AnimationSummary> animations;
-  size_t chosen = 0;
-  RenderScene scene;
+  AnimatedGltfScene scene;
   std::optional<CameraPose> camera;
 };
 
 AnimatedScenePoser::AnimatedScenePoser(const std::string& path, const std::string& animation,
                                        const command_line::FrameRange& range, double fps)
-    : state_(std::make_unique<State>()) {
-  state_->path = path;
-  state_->animations = list_animations(path);
-  state_->chosen = choose_animation(state_->animations, animation, path);
+    : state_(std::make_unique<State>(State{AnimatedGltfScene(path, animation), std::nullopt})) {
   command_line::check_frames_within("--frames", range, fps, this->animation().end, animation_label());
 }
 
 AnimatedScenePoser::~AnimatedScenePoser() = default;
 
-const AnimationSummary& AnimatedScenePoser::animation() const { return state_->animations[state_->chosen]; }
+const AnimationSummary& AnimatedScenePoser::animation() const { return state_->scene.animation(); }
 
-std::string AnimatedScenePoser::animation_label() const {
-  const std::string& name = animation().name;
-  return std::to_string(state_->chosen) + (name.empty() ? "" : " '" + name + "'");
-}
+std::string AnimatedScenePoser::animation_label() const { return state_->scene.animation_label(); }
 
 const TriangleMesh& AnimatedScenePoser::pose(double seconds) {
-  RenderSceneOptions options;
-  options.animation_time = seconds;
-  options.animation = std::to_string(state_->chosen);
-  state_->scene = load_render_scene_any(state_->path, options);
-  if (!state_->camera) state_->camera = choose_camera(state_->scene, RenderSettings{});
-  return state_->scene.mesh;
+  const RenderScene& posed = state_->scene.pose(seconds);
+  if (!state_->camera) state_->camera = choose_camera(posed, RenderSettings{});
+  return posed.mesh;
 }
 
 const CameraPose& AnimatedScenePoser::camera() const {
