@@ -182,7 +182,7 @@ def plot(doc: dict, path: str) -> None:
         ax.set_ylabel("build + trace per frame, ms (median)")
         ax.set_title(f"{doc['scene']}, {kind} rays")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
+        ax.legend(loc="lower right")
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
