@@ -38,19 +38,9 @@ BenchRun run_benchmark(const BenchOptions& options, std::ostream& log) {
     if (!csv) throw std::runtime_error("cannot open '" + options.explain_csv_path + "' for writing");
   }
   bool csv_header = true;
-  TracerOptions tracer_options;
-  tracer_options.threads = options.threads;
-  tracer_options.isa = options.isa;
-  tracer_options.dacrt = options.dacrt;
-  tracer_options.chunks_per_thread = options.chunks_per_thread;
-  tracer_options.profile = options.profile;
-  tracer_options.profile_split_choices = options.profile_split_choices;
+  const TracerOptions tracer_options = tracer_options_for(options);
   const std::string reference = reference_method(options.methods);
-  // The reference runs first on every stream, so every other method is compared as soon as it finishes.
-  std::vector<std::string> order{reference};
-  for (const std::string& m : options.methods) {
-    if (m != reference) order.push_back(m);
-  }
+  const std::vector<std::string> order = reference_first(options.methods);
   const bool needs_primary_hits = std::any_of(options.kinds.begin(), options.kinds.end(),
                                               [](const std::string& k) { return k != "primary"; });
 

@@ -55,16 +55,9 @@ DynamicRun run_dynamic_benchmark(const BenchOptions& options, std::ostream& log)
   run.animation = poser.animation_label();
   run.fps = options.fps;
 
-  TracerOptions tracer_options;
-  tracer_options.threads = options.threads;
-  tracer_options.isa = options.isa;
-  tracer_options.dacrt = options.dacrt;
-  tracer_options.chunks_per_thread = options.chunks_per_thread;
+  const TracerOptions tracer_options = tracer_options_for(options);
   const std::string reference = reference_method(options.methods);
-  std::vector<std::string> order{reference};
-  for (const std::string& m : options.methods) {
-    if (m != reference) order.push_back(m);
-  }
+  const std::vector<std::string> order = reference_first(options.methods);
   // One tracer per method for the whole sequence, as a renderer holds one: embree-refit can only refit a scene
   // it still has, and the others get the same chance to reuse what they keep.
   std::map<std::string, std::unique_ptr<Tracer>> tracers;

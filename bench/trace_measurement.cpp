@@ -18,6 +18,26 @@ std::string reference_method(const std::vector<std::string>& methods) {
   return methods.front();
 }
 
+std::vector<std::string> reference_first(const std::vector<std::string>& methods) {
+  const std::string reference = reference_method(methods);
+  std::vector<std::string> order{reference};
+  for (const std::string& m : methods) {
+    if (m != reference) order.push_back(m);
+  }
+  return order;
+}
+
+TracerOptions tracer_options_for(const BenchOptions& options) {
+  TracerOptions t;
+  t.threads = options.threads;
+  t.isa = options.isa;
+  t.dacrt = options.dacrt;
+  t.chunks_per_thread = options.chunks_per_thread;
+  t.profile = options.profile;
+  t.profile_split_choices = options.profile_split_choices;
+  return t;
+}
+
 /// Traces `rays` once cold and `repeat` times warm on a tracer built for this stream alone, and measures it.
 /// Cold: the first call, which allocates and first touches the tracer's working buffers. Warm: the median of the
 /// calls after it, which reuse them (how the renderer and the service call a tracer: once per bounce or job).

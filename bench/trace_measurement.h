@@ -20,6 +20,13 @@ namespace dacrt::bench {
 /// triangle), so every other DACRT variant must reproduce them ray for ray; Embree may differ on ties and edges.
 std::string reference_method(const std::vector<std::string>& methods);
 
+/// The methods in the order they run on every stream: the reference first, so that every other method is
+/// compared as soon as it finishes, then the others as given.
+std::vector<std::string> reference_first(const std::vector<std::string>& methods);
+
+/// The tracers' options from the command line: threads, ISA, DACRT parameters, chunks, profiling.
+TracerOptions tracer_options_for(const BenchOptions& options);
+
 /// Traces `rays` once cold and `repeat` times warm on `tracer` and measures it (the times, the hits, the
 /// memory; see the .cpp for what each measures). `hits` holds the last call's hits.
 BenchResult measure(Tracer& tracer, const RayStream& rays, int repeat, HitStream& hits);
