@@ -1,23 +1,17 @@
 #include "bench_runner.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstring>
-#include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "bench_methods.h"
-#include "dacrt/huge_page_buffer.h"
 #include "bench_streams.h"
 #include "double_oracle.h"
 #include "hit_comparison.h"
-#include "memory_probe.h"
 #include "mismatch_explainer.h"
 #include "mismatch_report.h"
 #include "scene_naming.h"
