@@ -13,9 +13,25 @@ struct AnimatedScenePoser::State {
   std::optional<CameraPose> camera;
 };
 
+namespace {
+
+/// An animation the file lacks is a bad --animation (exit status 2), not a bad file: checked on the file's list
+/// before the scene is read for posing (whose SceneError would not tell the two apart).
+void check_animation_exists(const std::string& path, const std::string& animation) {
+  const std::vector<AnimationSummary> animations = list_animations(path);  // SceneError: the file itself is bad
+  try {
+    choose_animation(animations, animation, path);
+  } catch (const SceneError& e) {
+    throw std::invalid_argument(std::string("--animation: ") + e.what());
+  }
+}
+
+}  // namespace
+
 AnimatedScenePoser::AnimatedScenePoser(const std::string& path, const std::string& animation,
                                        const command_line::FrameRange& range, double fps)
-    : state_(std::make_unique<State>(State{AnimatedGltfScene(path, animation), std::nullopt})) {
+    : state_((check_animation_exists(path, animation),
+              std::make_unique<State>(State{AnimatedGltfScene(path, animation), std::nullopt}))) {
   command_line::check_frames_within("--frames", range, fps, this->animation().end, animation_label());
 }
 

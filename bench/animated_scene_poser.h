@@ -16,8 +16,8 @@ namespace dacrt::bench {
 class AnimatedScenePoser {
  public:
   /// Reads `path` and chooses `animation` (a name or an index; empty: the first). Throws SceneError for a bad
-  /// file or an unknown animation (listing the file's), std::invalid_argument when `range` lies past the
-  /// animation's end at `fps` (naming --frames).
+  /// file, std::invalid_argument for an animation the file lacks (naming --animation and listing the file's) and
+  /// when `range` lies past the animation's end at `fps` (naming --frames).
   AnimatedScenePoser(const std::string& path, const std::string& animation, const command_line::FrameRange& range,
                      double fps);
   ~AnimatedScenePoser();

@@ -149,5 +149,19 @@ TEST(DynamicBench, FramesPastTheAnimationAreRefusedByName) {
   }
 }
 
+TEST(DynamicBench, AnAnimationTheFileLacksIsABadAnimationOption) {
+  TempDir dir;
+  const std::string scene = write_animated_boxes(dir);
+  const BenchOptions options = parse_bench_options({"--scene", scene, "--frames", "0-2", "--animation", "walk"});
+  std::ostringstream log;
+  try {
+    run_dynamic_benchmark(options, log);
+    FAIL() << "animation 'walk' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--animation: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("walk"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dacrt::bench
