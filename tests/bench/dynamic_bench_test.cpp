@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_option_refusal.h"
 #include "bench_options.h"
 #include "dynamic_bench.h"
 #include "dynamic_report_json.h"
@@ -137,30 +138,21 @@ TEST(DynamicBench, SkinnedFigureAgreesOnEveryFrame) {
 TEST(DynamicBench, FramesPastTheAnimationAreRefusedByName) {
   TempDir dir;
   const std::string scene = write_animated_boxes(dir);
-  const BenchOptions options = parse_bench_options({"--scene", scene, "--frames", "0-25", "--sizes", "8"});
   std::ostringstream log;
-  try {
-    run_dynamic_benchmark(options, log);
-    FAIL() << "frame 25 of a 1 s animation at 24 fps was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--frames: frame 25 is at 1.042 s, past the end of animation 0 'slide'"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_invalid_argument(
+      [&] { run_dynamic_benchmark(parse_bench_options({"--scene", scene, "--frames", "0-25", "--sizes", "8"}), log); },
+      "--frames: frame 25 is at 1.042 s, past the end of animation 0 'slide'");
 }
 
 TEST(DynamicBench, AnAnimationTheFileLacksIsABadAnimationOption) {
   TempDir dir;
   const std::string scene = write_animated_boxes(dir);
-  const BenchOptions options = parse_bench_options({"--scene", scene, "--frames", "0-2", "--animation", "walk"});
   std::ostringstream log;
-  try {
-    run_dynamic_benchmark(options, log);
-    FAIL() << "animation 'walk' was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--animation: "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("walk"), std::string::npos) << e.what();
-  }
+  expect_invalid_argument(
+      [&] {
+        run_dynamic_benchmark(parse_bench_options({"--scene", scene, "--frames", "0-2", "--animation", "walk"}), log);
+      },
+      "--animation: " + scene + ": no animation 'walk'");
 }
 
 }  // namespace

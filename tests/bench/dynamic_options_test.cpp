@@ -30,27 +30,19 @@ TEST(DynamicBenchOptions, FrameRangesAreRefusedByName) {
 }
 
 TEST(DynamicBenchOptions, NegativeFirstFrameIsNamed) {
-  try {
-    command_line::parse_frame_range("--frames", "-2-3");
-    FAIL() << "accepted -2-3";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("frame -2 is negative"), std::string::npos) << e.what();
-  }
+  expect_invalid_argument([] { command_line::parse_frame_range("--frames", "-2-3"); }, "frame -2 is negative");
 }
 
 TEST(DynamicBenchOptions, PastTheAnimationsEndIsNamed) {
-  const command_line::FrameRange range = command_line::parse_frame_range("--frames", "0-30");
   // 1 s at 24 fps: frames 0-24.
   EXPECT_NO_THROW(command_line::check_frames_within("--frames", command_line::parse_frame_range("--frames", "0-24"),
                                                     24, 1.0, "0 'Walk'"));
-  try {
-    command_line::check_frames_within("--frames", range, 24, 1.0, "0 'Walk'");
-    FAIL() << "accepted frame 30 of a 1 s animation";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("frame 30 is at 1.25 s, past the end of animation 0 'Walk'"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_invalid_argument(
+      [] {
+        command_line::check_frames_within("--frames", command_line::parse_frame_range("--frames", "0-30"), 24, 1.0,
+                                          "0 'Walk'");
+      },
+      "frame 30 is at 1.25 s, past the end of animation 0 'Walk'");
 }
 
 TEST(DynamicBenchOptions, FramesGiveTheIssuesSweepUnlessOptionsSayOtherwise) {
