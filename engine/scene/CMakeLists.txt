@@ -20,7 +20,8 @@ add_library(dacrt_scene STATIC
   procedural_scenes.cpp
   scene_source.cpp
 )
-target_link_libraries(dacrt_scene PUBLIC dacrt::math PRIVATE TinyGLTF::TinyGLTF)
+# TBB: skinning and morphing a frame run over the vertices in parallel (gltf_mesh_instancer.cpp).
+target_link_libraries(dacrt_scene PUBLIC dacrt::math PRIVATE TinyGLTF::TinyGLTF TBB::tbb)
 # Render scenes decode textures through dacrt::image (OpenImageIO).
 target_sources(dacrt_scene PRIVATE
   gltf_textures.cpp

@@ -10,10 +10,30 @@
 #include <type_traits>
 #include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "scene/gltf_accessor_reader.h"
 #include "scene/vertex_normals.h"
 
 namespace dacrt::gltf {
+namespace {
+
+/// body(v) for every v in [0, n), in parallel for large meshes. Each vertex writes only its own outputs, so the
+/// result is the same for any thread count.
+template <typename Body>
+void parallel_over(size_t n, const Body& body) {
+  constexpr size_t kGrain = 2048;  // below this, scheduling costs more than it saves
+  if (n < 2 * kGrain) {
+    for (size_t v = 0; v < n; ++v) body(v);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v != r.end(); ++v) body(v);
+  });
+}
+
+}  // namespace
 
 MeshInstancer::MeshInstancer(const tinygltf::Model& model, const std::string& source, Attributes attributes,
                              MissingNormals missing_normals)
@@ -68,19 +88,18 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
       }
       weights = *morph_weights;
     }
-    for (size_t k = 0; k < targets; ++k) {
-      if (weights[k] == 0.f) continue;
-      for (size_t v = 0; v < morphed_positions.size(); ++v) {
+    parallel_over(morphed_positions.size(), [&](size_t v) {
+      for (size_t k = 0; k < targets; ++k) {
+        if (weights[k] == 0.f) continue;
         morphed_positions[v] = morphed_positions[v] + local.target_positions[k][v] * weights[k];
         if (!local.target_normals[k].empty()) morphed_normals[v] = morphed_normals[v] + local.target_normals[k][v] * weights[k];
       }
-    }
+    });
   }
-  std::vector<Vec3f> positions;
-  positions.reserve(local.positions.size());
-  for (size_t v = 0; v < local.positions.size(); ++v) {
-    positions.push_back((skinned ? (*skinned)[v] : world).point(targets > 0 ? morphed_positions[v] : local.positions[v]));
-  }
+  std::vector<Vec3f> positions(local.positions.size());
+  parallel_over(positions.size(), [&](size_t v) {
+    positions[v] = (skinned ? (*skinned)[v] : world).point(targets > 0 ? morphed_positions[v] : local.positions[v]);
+  });
   // A mirroring node transform reverses the winding (glTF 2.0 specification, "Transformations"); swap two
   // corners back so that front faces stay counter-clockwise in world space. (Skins are left as they are: their
   // matrices mirror per vertex, which no exporter does.)
@@ -100,15 +119,37 @@ void MeshInstancer::add_instance(size_t mesh_index, const Mat4d& world, const st
 
 std::vector<Mat4d> MeshInstancer::vertex_skin_matrices(const LocalMesh& local, const std::vector<Mat4d>& joints,
                                                        size_t mesh_index) {
-  const size_t influences = local.weights.size() / local.positions.size();
-  std::vector<Mat4d> out(local.positions.size());
-  size_t off = 0;      // vertices whose weights' sum is more than 1% from one
-  double worst = 1.0;  // the sum farthest from one
-  for (size_t v = 0; v < local.positions.size(); ++v) {
+  const size_t count = local.positions.size();
+  const size_t influences = local.weights.size() / count;
+  std::vector<Mat4d> out(count);
+  std::vector<double> sums(count);
+  std::vector<char> names_missing_joint(count, 0);
+  // Per vertex and independent, so in parallel (a frame of a 60k-triangle figure blends ~35k matrices); the
+  // checks are read back in vertex order below, so the messages do not depend on the thread count.
+  parallel_over(count, [&](size_t v) {
     const uint32_t* j = &local.joints[influences * v];
     const float* w = &local.weights[influences * v];
     double sum = 0;
     for (size_t i = 0; i < influences; ++i) sum += w[i];
+    sums[v] = sum;
+    if (!(sum > 0.0) || !std::isfinite(sum)) return;
+    Mat4d& m = out[v];
+    for (auto& row : m.m) std::fill(std::begin(row), std::end(row), 0.0);
+    for (size_t i = 0; i < influences; ++i) {
+      if (w[i] == 0.f) continue;  // an unused slot may name any joint
+      if (j[i] >= joints.size()) {
+        names_missing_joint[v] = 1;
+        return;
+      }
+      const double weight = w[i] / sum;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m.m[r][c] += weight * joints[j[i]].m[r][c];
+    }
+  });
+  size_t off = 0;      // vertices whose weights' sum is more than 1% from one
+  double worst = 1.0;  // the sum farthest from one
+  for (size_t v = 0; v < count; ++v) {
+    const double sum = sums[v];
     // glTF 2.0 "Skinned Mesh Attributes": the weights of a vertex sum to one. Quantized weights only nearly do,
     // and some published models (Khronos' CesiumMan: sums down to 0.69) not at all: every sum is renormalised,
     // with a warning when one is off by more than 1%. A vertex bound to no joint at all is refused.
@@ -118,23 +159,20 @@ std::vector<Mat4d> MeshInstancer::vertex_skin_matrices(const LocalMesh& local, c
           << "'s WEIGHTS sum to " << sum << ", not 1 (it is bound to no joint)";
       throw SceneError(msg.str());
     }
+    if (names_missing_joint[v]) {
+      const uint32_t* j = &local.joints[influences * v];
+      const float* w = &local.weights[influences * v];
+      uint32_t joint = 0;
+      for (size_t i = 0; i < influences; ++i)
+        if (w[i] != 0.f && j[i] >= joints.size()) joint = j[i];
+      std::ostringstream msg;
+      msg << source_ << ": " << describe("mesh", mesh_index, model_.meshes[mesh_index].name) << ": a vertex names joint "
+          << joint << " of a skin with " << joints.size() << " joints";
+      throw SceneError(msg.str());
+    }
     if (std::fabs(sum - 1.0) > 0.01) {
       ++off;
       if (std::fabs(sum - 1.0) > std::fabs(worst - 1.0)) worst = sum;
-    }
-    Mat4d& m = out[v];
-    for (auto& row : m.m) std::fill(std::begin(row), std::end(row), 0.0);
-    for (size_t i = 0; i < influences; ++i) {
-      if (w[i] == 0.f) continue;  // an unused slot may name any joint
-      if (j[i] >= joints.size()) {
-        std::ostringstream msg;
-        msg << source_ << ": " << describe("mesh", mesh_index, model_.meshes[mesh_index].name) << ": a vertex names joint "
-            << j[i] << " of a skin with " << joints.size() << " joints";
-        throw SceneError(msg.str());
-      }
-      const double weight = w[i] / sum;
-      for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) m.m[r][c] += weight * joints[j[i]].m[r][c];
     }
   }
   if (off > 0) {
@@ -184,18 +222,17 @@ void MeshInstancer::add_shading(const LocalMesh& local, const std::vector<Vec3f>
   const NormalTransform node_transform(world);
   const size_t count = local.positions.size();
   std::vector<Vec3f> normals(count);
-  std::vector<size_t> computed;  // vertices without a usable normal from the file
-  for (size_t v = 0; v < count; ++v) {
-    if (local.has_normal[v] == flat) continue;  // zero: SurfaceShader falls back to the geometric normal
-    if (local.has_normal[v] == computed_normal) {
-      computed.push_back(v);
-      continue;
-    }
+  std::vector<char> needs_computing(count, 0);  // no usable normal from the file
+  parallel_over(count, [&](size_t v) {
+    if (local.has_normal[v] == flat) return;  // zero: SurfaceShader falls back to the geometric normal
     // Skinned normals by the inverse transpose of the vertex's blended joint matrix.
-    const bool usable = skinned ? NormalTransform((*skinned)[v]).apply(local_normals[v], normals[v])
-                                : node_transform.apply(local_normals[v], normals[v]);
-    if (!usable) computed.push_back(v);
-  }
+    needs_computing[v] = local.has_normal[v] == computed_normal ||
+                         !(skinned ? NormalTransform((*skinned)[v]).apply(local_normals[v], normals[v])
+                                   : node_transform.apply(local_normals[v], normals[v]));
+  });
+  std::vector<size_t> computed;
+  for (size_t v = 0; v < count; ++v)
+    if (needs_computing[v]) computed.push_back(v);
   if (!computed.empty()) {
     // Computed from the world-space triangles, so that a non-uniform scale weights the faces by their real
     // areas; the winding is already the world one, so these agree with the geometric normals.
@@ -222,7 +259,9 @@ void MeshInstancer::add_tangents(const LocalMesh& local, const Mat4d& world, con
   // handedness, which w carries: cross(M n, M t) = det(M) M^-T cross(n, t), so the bitangent cross(n, t) w
   // keeps its world direction with w sign(det).
   const float node_sign = world.determinant3() < 0.0 ? -1.f : 1.f;
-  for (size_t v = 0; v < local.positions.size(); ++v) {
+  const size_t first = shading_.tangents.size();
+  shading_.tangents.resize(first + 4 * local.positions.size());
+  parallel_over(local.positions.size(), [&](size_t v) {
     const auto& m = (skinned ? (*skinned)[v] : world).m;
     const float sign = skinned ? ((*skinned)[v].determinant3() < 0.0 ? -1.f : 1.f) : node_sign;
     const float* t = &local.tangents[4 * v];
@@ -232,9 +271,10 @@ void MeshInstancer::add_tangents(const LocalMesh& local, const Mat4d& world, con
     // Absent (all zero), non-finite, flattened by the node or without a handedness: no tangent, so the
     // renderer falls back to the frame of the UVs.
     const bool usable = len > 0.0 && std::isfinite(len) && std::isfinite(t[3]) && t[3] != 0.f;
-    for (int i = 0; i < 3; ++i) shading_.tangents.push_back(usable ? float(w[i] / len) : 0.f);
-    shading_.tangents.push_back(usable ? (t[3] < 0.f ? -sign : sign) : 0.f);
-  }
+    float* out = &shading_.tangents[first + 4 * v];
+    for (int i = 0; i < 3; ++i) out[i] = usable ? float(w[i] / len) : 0.f;
+    out[3] = usable ? (t[3] < 0.f ? -sign : sign) : 0.f;
+  });
 }
 
 const MeshInstancer::LocalMesh& MeshInstancer::local_mesh(size_t mesh_index) {
