@@ -3,11 +3,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include "cli/interrupt.h"
 #include "cli/progress_bar.h"
 #include "cli/render_estimate.h"
+#include "output/job_hash.h"
 #include "output/render_output.h"
 #include "output/scene_hash.h"
 #include "cli/sweep.h"
@@ -152,6 +154,41 @@ void print_summary(const RenderScene& scene, const RenderSettings& s, const Rend
 
 namespace {
 
+/// --resume: whether `path` is an EXR this job already wrote for this frame: the same job hash (scene bytes
+/// and every setting that changes the image), frame, animation and time, and every sample of it. Anything else
+/// there (another job's frame, a part, an unreadable file) is rendered again and overwritten.
+bool frame_is_done(const std::string& path, const std::string& job_hash, int frame, const std::string& animation,
+                   double time) {
+  if (!std::filesystem::exists(path)) return false;
+  ImageMetadata metadata;
+  try {
+    metadata = read_image_metadata(path);
+  } catch (const ImageError&) {
+    return false;
+  }
+  const auto string_of = [&](const char* key) {
+    for (const auto& [name, value] : metadata.strings)
+      if (name == key) return value;
+    return std::string();
+  };
+  const auto int_of = [&](const char* key) -> std::optional<int> {
+    for (const auto& [name, value] : metadata.ints)
+      if (name == key) return value;
+    return std::nullopt;
+  };
+  const auto float_of = [&](const char* key) -> std::optional<float> {
+    for (const auto& [name, value] : metadata.floats)
+      if (name == key) return value;
+    return std::nullopt;
+  };
+  // A file holding only some samples (dacrt/sampleBegin > 0 or fewer than spp) is not a finished frame.
+  const std::optional<int> begin = int_of("dacrt/sampleBegin"), count = int_of("dacrt/sampleCount"),
+                           spp = int_of("dacrt/spp");
+  const bool whole = (!begin || *begin == 0) && (!count || !spp || *count == *spp);
+  return whole && string_of("dacrt/jobHash") == job_hash && int_of("dacrt/frame") == frame &&
+         string_of("dacrt/animation") == animation && float_of("dacrt/animationTime") == float(time);
+}
+
 /// --frames: the file read once (AnimatedGltfScene), then each frame posed at its time and rendered as one
 /// job, its outputs named by frame_path(). The range is checked against the animation before the first frame
 /// is rendered. A --preview ending in .gif without #### is one animated GIF of the whole sequence.
@@ -178,23 +215,31 @@ int run_frames(const RenderOptions& options) {
   // The file's bytes do not change between frames (it was read once), so neither does its hash.
   const std::string hash = output::scene_hash(options.scene, animated.scene());
   // Without a camera of the scene's or the user's, the camera that frames the first frame stays for all of
-  // them: one framed anew per frame would follow the animation's bounds and shake.
-  std::optional<CameraPose> fixed_camera;
+  // them: one framed anew per frame would follow the animation's bounds and shake. (Chosen before any frame is
+  // skipped, so that a resumed sequence frames its frames as the first run did.)
+  RenderSettings settings = options.settings;
+  if (!settings.camera_pose && animated.scene().cameras.empty()) {
+    const RenderScene& first = animated.pose(f.first / f.fps);
+    settings.camera_pose = choose_camera(first, settings);
+    print_camera(first, settings);
+  }
+  const std::string job = output::job_hash(settings, hash);
   for (const int frame : f.frames()) {
     const double time = frame / f.fps;
     RenderOptions one = options;
-    if (fixed_camera) one.settings.camera_pose = fixed_camera;
+    one.settings = settings;
     one.out_path = frame_path(options.out_path, frame);
     one.stats_path = frame_path(options.stats_path, frame);
     one.preview_path = sequence_gif ? std::string() : frame_path(options.preview_path, frame);
+    if (f.resume && frame_is_done(one.out_path, job, frame, name, time)) {
+      std::printf("frame %d: done already (%s), skipped\n", frame, one.out_path.c_str());
+      std::fflush(stdout);
+      if (sequence_gif) gif_frames.push_back(read_image(one.out_path));
+      continue;
+    }
     std::printf("frame %d (t = %.4g s of animation %s)\n", frame, time, name.c_str());
     std::fflush(stdout);
     const RenderScene& scene = animated.pose(time);
-    if (!fixed_camera && !options.settings.camera_pose && scene.cameras.empty()) {
-      fixed_camera = choose_camera(scene, options.settings);
-      one.settings.camera_pose = fixed_camera;
-      print_camera(scene, one.settings);
-    }
     RenderResult result = render_with_progress(scene, one.settings, options.progress, "dacrt-render:");
     ImageMetadata extra;
     extra.ints = {{"dacrt/frame", frame}};

@@ -138,6 +138,10 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   app.add_option("--animation", o.frames.animation, "which animation --frames plays: a name or an index (default: the first)")
       ->option_text("NAME|INDEX")
       ->group(job);
+  app.add_flag("--resume", o.frames.resume,
+               "with --frames and --out: skip the frames whose EXR this same job already wrote (its\n"
+               "dacrt/jobHash, frame and time match), e.g. after an interrupted sequence")
+      ->group(job);
   add_integer(app, "--sample-count", s.sample_count, 0, kMaxSpp, "N",
               "how many samples from --sample-begin, 0 = to --spp; the EXR holds their mean and\n"
               "dacrt/sampleBegin, dacrt/sampleCount")
@@ -396,15 +400,18 @@ std::string camera_as_options(const CameraPose& pose) {
 
 namespace {
 
-/// --frames A-B[:STEP] (and --fps, --animation, which need it): the range read and checked; its outputs must
+/// --frames A-B[:STEP] (and --fps, --animation, --resume, which need it): the range read and checked; its outputs must
 /// name the frame with a run of '#' when there is more than one.
 void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions& o) {
   FrameOptions& f = o.frames;
   if (!app.count("--frames")) {
-    for (const char* option : {"--fps", "--animation"}) {
+    for (const char* option : {"--fps", "--animation", "--resume"}) {
       if (app.count(option)) throw std::invalid_argument(std::string(option) + " needs --frames");
     }
     return;
+  }
+  if (f.resume && o.out_path.empty()) {
+    throw std::invalid_argument("--resume needs --out: the EXRs already written are how it knows what is done");
   }
   f.enabled = true;
   const std::string& text = raw.frames;

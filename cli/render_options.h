@@ -27,6 +27,8 @@ struct FrameOptions {
   int first = 0, last = 0, step = 1;
   double fps = 24.0;
   std::string animation;  ///< a name or an index; empty: the first
+  /// --resume: a frame whose --out EXR already holds it, rendered by this same job, is not rendered again.
+  bool resume = false;
   std::vector<int> frames() const {
     std::vector<int> out;
     for (int f = first; f <= last; f += step) out.push_back(f);

@@ -107,6 +107,31 @@ TEST(DacrtRenderFrames, AGifPreviewWithoutHashesHoldsTheWholeSequence) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("slide.png")));
 }
 
+TEST(DacrtRenderFrames, ResumeSkipsTheFramesThisJobFinishedAndRedoesTheRest) {
+  TempDir dir;
+  const std::string scene = sliding_quad(dir);
+  const std::vector<std::string> job = frame_job(scene, {"--frames", "0-2", "--fps", "1", "--out", "f.#.exr", "--resume"});
+  ASSERT_EQ(run_cli(dir, job).exit_status, 0);
+  // As after an interruption during frame 1: frames 0 and 2 are there, 1 is not.
+  std::filesystem::remove(dir.file("f.1.exr"));
+  const auto written_at = [&](int frame) { return std::filesystem::last_write_time(dir.file("f." + std::to_string(frame) + ".exr")); };
+  const auto frame0 = written_at(0), frame2 = written_at(2);
+  const CliRun resumed = run_cli(dir, job);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("frame 0: done already (f.0.exr), skipped"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find("frame 1 (t = 1 s"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find("frame 2: done already"), std::string::npos) << resumed.out;
+  EXPECT_EQ(written_at(0), frame0);
+  EXPECT_EQ(written_at(2), frame2);
+  EXPECT_EQ(read_exr_header(dir.file("f.1.exr")).int_value("dacrt/frame"), 1);
+  // Another job (another seed) over the same files: nothing of the first one counts as done.
+  std::vector<std::string> other = job;
+  other.insert(other.end(), {"--seed", "9"});
+  const CliRun redone = run_cli(dir, other);
+  ASSERT_EQ(redone.exit_status, 0) << redone.err;
+  EXPECT_EQ(redone.out.find("done already"), std::string::npos) << redone.out;
+}
+
 TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
   TempDir dir;
   const std::string scene = sliding_quad(dir);
@@ -118,6 +143,8 @@ TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
       {{"--frames", "a-b", "--out", "f.#.exr"}, "--frames: expected A-B or A-B:STEP"},
       {{"--frames", "0-1", "--animation", "run", "--out", "f.#.exr"}, "no animation 'run' (the file has 0 'slide')"},
       {{"--fps", "30", "--out", "f.exr"}, "--fps needs --frames"},
+      {{"--resume", "--out", "f.exr"}, "--resume needs --frames"},
+      {{"--frames", "0-1", "--resume", "--stats", "f.#.json"}, "--resume needs --out"},
       {{"--frames", "0-1", "--preview", "f.jpg"}, "--preview: 'f.jpg' must end in .png or .gif"},
       {{"--frames", "0-1", "--fps", "400", "--preview", "f.gif"}, "--preview: a GIF shows at most 100 frames per second"},
   };
