@@ -27,6 +27,8 @@ struct FrameOptions : command_line::FrameRange {  // first, last, step and frame
   bool enabled = false;
   double fps = 24.0;
   std::string animation;  ///< a name or an index; empty: the first
+  /// --resume: a frame whose --out EXR already holds it, rendered by this same job, is not rendered again.
+  bool resume = false;
 };
 
 /// `pattern` with its first run of '#' replaced by `frame`, zero-padded to the run's length (frame.####.exr ->
