@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/interrupt.h"
+#include "command_line/frame_range.h"
 #include "cli/progress_bar.h"
 #include "cli/render_estimate.h"
 #include "output/job_hash.h"
@@ -203,13 +204,7 @@ int run_frames(const RenderOptions& options) {
     std::fprintf(stderr, "dacrt-render: warning: %s\n", warning.c_str());
   }
   const std::string name = animated.animation_label();
-  const int last_frame = int(std::floor(animated.animation().end * f.fps + 1e-6));
-  if (f.last > last_frame) {
-    char text[200];
-    std::snprintf(text, sizeof text, "--frames: frame %d is at %.4g s, past the end of animation %s (%.4g s: frames 0-%d at --fps %g)",
-                  f.last, f.last / f.fps, name.c_str(), animated.animation().end, last_frame, f.fps);
-    throw std::invalid_argument(text);
-  }
+  command_line::check_frames_within("--frames", f, f.fps, animated.animation().end, name);
   const bool sequence_gif = is_sequence_gif(options.preview_path);
   std::vector<ImageRGBA> gif_frames;
   // The file's bytes do not change between frames (it was read once), so neither does its hash.
