@@ -6,10 +6,15 @@ add_library(dacrt_service_core STATIC
   core/backend.cpp
   core/data_folder_lock.cpp
   core/durable_file.cpp
+  core/frame_outputs.cpp
+  core/frame_poser.cpp
+  core/frame_range.cpp
+  core/frame_sequence.cpp
   core/heap_policy.cpp
   core/ids.cpp
   core/job_listing.cpp
   core/job_outputs.cpp
+  core/job_progress.cpp
   core/job_queue.cpp
   core/job_retention.cpp
   core/job_runner.cpp

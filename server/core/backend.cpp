@@ -21,6 +21,8 @@
 
 #include "server/core/data_folder_lock.h"
 #include "server/core/durable_file.h"
+#include "server/core/frame_outputs.h"
+#include "server/core/frame_range.h"
 #include "server/core/ids.h"
 #include "server/core/job_listing.h"
 #include "server/core/job_outputs.h"
@@ -241,6 +243,17 @@ SubmitResult Backend::submit_job(v1::RenderJob spec, const std::string& idempote
   if (s.stopping) throw ApiError(ErrorCode::unavailable, "the server is shutting down");
   apply_idempotency_key(spec, idempotency_key);
   const v1::RenderJob filled = validate_job(spec, s.bounds);
+  // A frame job's range is checked against the scene file's animations, read here (outside the lock: it parses
+  // the file) and remembered by the store; an unknown scene lists none and is refused below.
+  std::vector<AnimationSummary> animations;
+  if (filled.has_frames()) {
+    try {
+      animations = s.scenes.animations(filled.scene_id());
+    } catch (const SceneError& e) {
+      throw ApiError(ErrorCode::invalid_argument, std::string("frames: the scene's animations cannot be read: ") +
+                                                      e.what(), "frames");
+    }
+  }
 
   std::lock_guard lock(s.submit_mutex);
   if (!filled.client_token().empty()) {
@@ -260,6 +273,9 @@ SubmitResult Backend::submit_job(v1::RenderJob spec, const std::string& idempote
     throw ApiError(ErrorCode::not_found, "sceneId: no scene with the id '" + filled.scene_id() + "'", "sceneId");
   }
   check_job_against_scene(filled, *scene);
+  if (filled.has_frames()) {
+    choose_frame_animation(filled.frames(), animations, scene->builtin() ? scene->id() : scene->name());
+  }
   if (!filled.reference_job_id().empty()) check_reference_job(filled, s.jobs.find(filled.reference_job_id()));
   s.check_queue_room();
   v1::Job job;
@@ -400,19 +416,14 @@ JobSnapshot Backend::wait_for_change(const std::string& id, uint64_t seen_versio
   return state_->jobs.wait_for_change(id, seen_version, timeout);
 }
 
-OutputFile Backend::output_file(const std::string& job_id, v1::OutputKind kind) const {
-  if (!is_job_id(job_id)) job_not_found(job_id);
-  if (!v1::OutputKind_IsValid(kind)) {
-    throw ApiError(ErrorCode::invalid_argument, "kind: " + std::to_string(int(kind)) + " is not an output", "kind");
-  }
-  const v1::Job job = state_->jobs.snapshot(job_id).job;
-  if (job.state() != v1::JOB_STATE_SUCCEEDED) {
-    throw ApiError(ErrorCode::not_ready, "the job " + job_id + " is " + job_state_name(job.state()) +
-                                             "; its files exist once it has succeeded");
-  }
+namespace {
+
+/// The file at `path` as an output of `job_id`, with its size; ApiError(internal) when it cannot be read.
+OutputFile existing_output(const std::filesystem::path& path, const std::string& content_type,
+                           const std::string& job_id) {
   OutputFile file;
-  file.path = output_path(state_->jobs.job_folder(job_id), kind);
-  file.content_type = output_content_type(kind);
+  file.path = path;
+  file.content_type = content_type;
   std::error_code error;
   file.size_bytes = std::filesystem::file_size(file.path, error);
   if (error) {
@@ -422,10 +433,64 @@ OutputFile Backend::output_file(const std::string& job_id, v1::OutputKind kind) 
   return file;
 }
 
+void check_output_kind(v1::OutputKind kind) {
+  if (!v1::OutputKind_IsValid(kind)) {
+    throw ApiError(ErrorCode::invalid_argument, "kind: " + std::to_string(int(kind)) + " is not an output", "kind");
+  }
+}
+
+}  // namespace
+
+OutputFile Backend::output_file(const std::string& job_id, v1::OutputKind kind) const {
+  if (!is_job_id(job_id)) job_not_found(job_id);
+  check_output_kind(kind);
+  const v1::Job job = state_->jobs.snapshot(job_id).job;
+  if (job.state() != v1::JOB_STATE_SUCCEEDED) {
+    throw ApiError(ErrorCode::not_ready, "the job " + job_id + " is " + job_state_name(job.state()) +
+                                             "; its files exist once it has succeeded");
+  }
+  const std::filesystem::path folder = state_->jobs.job_folder(job_id);
+  if (!job.spec().has_frames()) return existing_output(output_path(folder, kind), output_content_type(kind), job_id);
+  // A sequence: its preview is the animated GIF of every frame, its image and statistics its last frame's (what
+  // a farm's "latest frame" shows; every frame has its own routes).
+  if (kind == v1::OUTPUT_KIND_PREVIEW_PNG) return existing_output(sequence_preview_path(folder), "image/gif", job_id);
+  const int last = frame_numbers(job.spec().frames()).back();
+  return existing_output(output_path(frame_folder(folder, last), kind), output_content_type(kind), job_id);
+}
+
+OutputFile Backend::frame_output_file(const std::string& job_id, int frame, v1::OutputKind kind) const {
+  if (!is_job_id(job_id)) job_not_found(job_id);
+  check_output_kind(kind);
+  const v1::Job job = state_->jobs.snapshot(job_id).job;
+  const auto no_frame = [&](const std::string& why) {
+    throw ApiError(ErrorCode::not_found, "frame: " + std::to_string(frame) + " " + why, "frame");
+  };
+  if (!job.spec().has_frames()) no_frame("is not a frame of job " + job_id + ", which renders one image (no frames)");
+  const v1::FrameRange& range = job.spec().frames();
+  const std::vector<int> frames = frame_numbers(range);
+  if (!std::binary_search(frames.begin(), frames.end(), frame)) {
+    no_frame("is not a frame of job " + job_id + " (its frames are " + std::to_string(range.start()) + "-" +
+             std::to_string(range.end()) + ":" + std::to_string(range.step()) + ")");
+  }
+  if (!finished_frame_numbers(job).contains(frame)) {
+    no_frame("of job " + job_id + " has not finished (the job is " + job_state_name(job.state()) + ", " +
+             std::to_string(job.finished_frames_size()) + " of " + std::to_string(frames.size()) +
+             " frames finished)");
+  }
+  const std::filesystem::path folder = frame_folder(state_->jobs.job_folder(job_id), frame);
+  return existing_output(output_path(folder, kind), output_content_type(kind), job_id);
+}
+
 v1::Statistics Backend::statistics(const std::string& job_id) const {
   const OutputFile file = output_file(job_id, v1::OUTPUT_KIND_STATS_JSON);
   v1::Statistics statistics = state_->jobs.snapshot(job_id).job.statistics();
   statistics.set_report_json(read_whole_file(file.path));
+  return statistics;
+}
+
+v1::Statistics Backend::frame_statistics(const std::string& job_id, int frame) const {
+  v1::Statistics statistics;
+  statistics.set_report_json(read_whole_file(frame_output_file(job_id, frame, v1::OUTPUT_KIND_STATS_JSON).path));
   return statistics;
 }
 

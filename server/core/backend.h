@@ -43,7 +43,7 @@ struct JobSnapshot {
   uint64_t version = 0;
 };
 
-/// Where an output file of a succeeded job is, and what it is.
+/// Where an output file of a job is, and what it is.
 struct OutputFile {
   std::filesystem::path path;
   std::string content_type;  ///< image/x-exr, image/png, application/json
@@ -117,6 +117,14 @@ class Backend {
   OutputFile output_file(const std::string& job_id, v1::OutputKind kind) const;
   /// The full statistics report of a succeeded job (stats.json) plus the summary (GetStatistics).
   v1::Statistics statistics(const std::string& job_id) const;
+  /// A frame job's files: of a succeeded one, its last frame's EXR and statistics and the sequence's animated GIF
+  /// (kind PREVIEW_PNG, content type image/gif) through output_file(); here frame `frame`'s own, served in any
+  /// state once the frame is finished (a cancelled or failed sequence keeps the frames it finished).
+  /// ApiError(not_found) naming the frame for a frame the job does not have, one not finished yet, and for a job
+  /// without frames.
+  OutputFile frame_output_file(const std::string& job_id, int frame, v1::OutputKind kind) const;
+  /// Frame `frame`'s stats.json as report_json (the summary fields are the job's, for its last frame).
+  v1::Statistics frame_statistics(const std::string& job_id, int frame) const;
 
   // Discovery, health, metrics ------------------------------------------------------------------------------------
 

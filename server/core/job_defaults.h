@@ -31,6 +31,12 @@ inline constexpr size_t kMaxLabelValueLength = 63;
 inline constexpr int kMinJobPriority = -100;
 inline constexpr int kMaxJobPriority = 100;
 
+/// A frame job (RenderJob.frames): dacrt-render's --fps default and range, and the most frames one job may hold
+/// (its record lists every finished frame).
+inline constexpr double kDefaultFps = 24.0;
+inline constexpr double kMaxFps = 1000.0;
+inline constexpr int kMaxFramesPerJob = 10000;
+
 /// The methods a job may ask for; naive (brute force) exists in the engine for tests only.
 inline constexpr const char* kJobMethods[] = {"afra", "ours", "embree"};
 

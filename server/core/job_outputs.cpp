@@ -4,6 +4,7 @@
 #include "image/image_io.h"
 #include "render/render_statistics_json.h"
 #include "server/core/durable_file.h"
+#include "server/core/frame_outputs.h"
 
 namespace dacrt::server {
 
@@ -25,13 +26,17 @@ const char* output_content_type(v1::OutputKind kind) {
 
 void write_job_outputs(const std::filesystem::path& job_folder, const RenderScene& scene, const std::string& scene_hash,
                        const RenderSettings& settings, const RenderResult& result,
-                       const std::optional<ImageDifference>& vs_reference) {
+                       const std::optional<ImageDifference>& vs_reference, const ImageMetadata& extra) {
   const std::filesystem::path exr = output_path(job_folder, v1::OUTPUT_KIND_EXR);
   const std::filesystem::path png = output_path(job_folder, v1::OUTPUT_KIND_PREVIEW_PNG);
   const std::filesystem::path stats = output_path(job_folder, v1::OUTPUT_KIND_STATS_JSON);
   // As cli/render_command.cpp's write_outputs: the same metadata, exposure and report.
-  output::write_render_exr(exr.string(), result,
-                        output::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0));
+  ImageMetadata metadata =
+      output::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0);
+  metadata.strings.insert(metadata.strings.end(), extra.strings.begin(), extra.strings.end());
+  metadata.ints.insert(metadata.ints.end(), extra.ints.begin(), extra.ints.end());
+  metadata.floats.insert(metadata.floats.end(), extra.floats.begin(), extra.floats.end());
+  output::write_render_exr(exr.string(), result, metadata);
   write_png_preview(png.string(), result.color, 0.f);
   write_file_durably(stats, render_report_json(scene, settings, result, vs_reference));
   sync_file(exr);
@@ -44,6 +49,8 @@ void remove_job_outputs(const std::filesystem::path& job_folder) {
     std::error_code ignored;
     std::filesystem::remove(output_path(job_folder, kind), ignored);
   }
+  std::error_code ignored;
+  std::filesystem::remove(sequence_preview_path(job_folder), ignored);
 }
 
 }  // namespace dacrt::server

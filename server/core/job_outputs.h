@@ -20,12 +20,14 @@ const char* output_content_type(v1::OutputKind kind);
 /// Writes the three files (each atomically) and syncs them and the folder, so that a record saying SUCCEEDED is
 /// never on disk before its files. `scene_hash` is the EXR's dacrt/sceneHash ("sha256:...").
 /// `vs_reference`: the error against the job's reference image, written into stats.json as dacrt-render
-/// --reference writes it.
+/// --reference writes it. `extra`: more EXR attributes (a frame's dacrt/frame, ...).
 void write_job_outputs(const std::filesystem::path& job_folder, const RenderScene& scene, const std::string& scene_hash,
                        const RenderSettings& settings, const RenderResult& result,
-                       const std::optional<ImageDifference>& vs_reference = std::nullopt);
+                       const std::optional<ImageDifference>& vs_reference = std::nullopt,
+                       const ImageMetadata& extra = {});
 
-/// Removes whatever outputs a failed or cancelled attempt left.
+/// Removes whatever outputs a failed or cancelled attempt left in the job's folder itself (a frame job's
+/// sequence preview included; its frames are frame_outputs.h's).
 void remove_job_outputs(const std::filesystem::path& job_folder);
 
 }  // namespace dacrt::server

@@ -8,7 +8,11 @@
 
 #include "image/image_io.h"
 #include "render/renderer.h"
+#include "server/core/frame_outputs.h"
+#include "server/core/frame_sequence.h"
+#include "server/core/frame_range.h"
 #include "server/core/job_outputs.h"
+#include "server/core/job_progress.h"
 #include "server/core/job_validation.h"
 #include "server/core/message_text.h"
 
@@ -24,42 +28,6 @@ double ms_between(Clock::time_point from, Clock::time_point to) {
 // The share of a job's progress bar each phase has: loading and writing are short next to rendering.
 constexpr double kRenderStart = 0.05;
 constexpr double kRenderEnd = 0.9;
-
-/// Publishes a run's progress. The fraction never goes back within a run: render()'s own only grows, and the
-/// load and write phases are mapped before and after it.
-class ProgressPublisher {
- public:
-  ProgressPublisher(JobStore& jobs, const std::string& id) : jobs_(jobs), id_(id) {}
-
-  /// eta_seconds < 0: none known.
-  void publish(double fraction, const std::string& phase, int bounce, double eta_seconds = -1.0) {
-    fraction_ = std::clamp(std::max(fraction_, fraction), 0.0, 1.0);
-    jobs_.update(
-        id_,
-        [&](JobEntry& e) {
-          if (e.job.state() != v1::JOB_STATE_RUNNING) return false;
-          v1::JobProgress& p = *e.job.mutable_progress();
-          // A version is a change: watchers are sent every version, so a repeat would be sent as news.
-          const bool same_eta = eta_seconds < 0 ? !p.has_eta_seconds() : p.eta_seconds() == eta_seconds;
-          if (p.fraction() == fraction_ && p.phase() == phase && p.bounce() == bounce && same_eta) return false;
-          p.set_fraction(fraction_);
-          p.set_phase(phase);
-          p.set_bounce(bounce);
-          if (eta_seconds < 0) {
-            p.clear_eta_seconds();
-          } else {
-            p.set_eta_seconds(eta_seconds);
-          }
-          return true;
-        },
-        JobStore::Durability::memory_only);
-  }
-
- private:
-  JobStore& jobs_;
-  const std::string& id_;
-  double fraction_ = 0.0;
-};
 
 void fill_statistics(v1::Statistics& out, const RenderStatistics& st) {
   out.set_rays(st.rays);
@@ -120,7 +88,7 @@ std::optional<JobRunner::Started> JobRunner::start(const std::string& id, int wo
           e.job.mutable_timings()->Clear();
           e.job.mutable_timings()->set_queued_ms(ms_between(e.queued_since, now));
           e.job.clear_error();
-          started = Started{e.job.spec(), e.control};
+          started = Started{e.job.spec(), e.control, e.job.attempts(), finished_frame_numbers(e.job)};
           return true;
         },
         JobStore::Durability::on_disk);
@@ -181,12 +149,44 @@ void JobRunner::run(const std::string& id, int worker_number) {
     *job.mutable_timings() = timings;
     job.mutable_timings()->set_queued_ms(queued_ms);
   };
+  // What a run that did not succeed leaves: nothing of its own, but a frame job's finished frames (recorded in
+  // the job, durably) stay, served by the frame routes and never rendered again.
+  const auto remove_partial_outputs = [&] {
+    remove_job_outputs(folder);
+    if (!spec.has_frames()) return;
+    const std::optional<v1::Job> now = jobs_.find(id);
+    remove_unfinished_frames(folder, now ? finished_frame_numbers(*now) : std::set<int>{});
+  };
   // CANCELLING -> CANCELLED, once the render has stopped and nothing it wrote is left.
   const auto finish_cancelled = [&] {
-    remove_job_outputs(folder);
+    remove_partial_outputs();
     finish(v1::JOB_STATE_CANCELLED, "cancelled by the client", record_timings);
   };
   try {
+    RenderSettings settings = render_settings_for(spec, threads_per_job_);
+    settings.cancel = &control->stop;
+    if (max_paths_per_wave_ > 0) settings.max_paths_per_wave = max_paths_per_wave_;
+    if (spec.has_frames()) {
+      const FrameSequenceRun run{id, spec, control, folder, job->attempt, job->finished_frames, settings};
+      const FrameSequenceResult frames = render_frame_sequence(scenes_, jobs_, metrics_, run, progress, timings);
+      const int total = int(frame_numbers(spec.frames()).size());
+      const bool succeeded = finish(
+          v1::JOB_STATE_SUCCEEDED,
+          "rendered " + std::to_string(total) + " frames (" + std::to_string(frames.rendered) + " in this run, " +
+              seconds_text(timings.render_ms()) + ", " + settings.method + ")",
+          [&](v1::Job& job) {
+            record_timings(job);
+            if (frames.rendered > 0) fill_statistics(*job.mutable_statistics(), frames.last);
+            job.mutable_progress()->set_fraction(1.0);
+            job.mutable_progress()->set_eta_seconds(0.0);
+            job.mutable_progress()->set_frames_done(total);
+            job.mutable_progress()->clear_frame();
+            job.clear_warnings();
+            for (const std::string& warning : frames.warnings) job.add_warnings(warning);
+          });
+      if (!succeeded) finish_cancelled();
+      return;
+    }
     const Clock::time_point load_start = Clock::now();
     const SceneForJob scene = scenes_.load(spec.scene_id());
     timings.set_load_ms(scene.from_cache ? 0.0 : ms_between(load_start, Clock::now()));
@@ -197,9 +197,6 @@ void JobRunner::run(const std::string& id, int worker_number) {
     // since the submission fails the job at once, not after the render.
     std::optional<ImageRGBA> reference;
     if (!spec.reference_job_id().empty()) reference = read_reference_image(spec.reference_job_id());
-    RenderSettings settings = render_settings_for(spec, threads_per_job_);
-    settings.cancel = &control->stop;
-    if (max_paths_per_wave_ > 0) settings.max_paths_per_wave = max_paths_per_wave_;
     const RenderResult result = render(*scene.scene, settings, [&](const RenderProgress& p) {
       // render()'s own "done" is our "write"; the job is done when its files are.
       if (p.phase != "done") {
@@ -241,18 +238,18 @@ void JobRunner::run(const std::string& id, int worker_number) {
                });
     if (!succeeded) finish_cancelled();
   } catch (const RenderCancelled&) {
-    remove_job_outputs(folder);
+    remove_partial_outputs();
     if (!control->cancel_requested) return;  // a shutdown: the record still says running, so it runs again
     finish_cancelled();
   } catch (const std::bad_alloc&) {
-    remove_job_outputs(folder);
+    remove_partial_outputs();
     const bool failed = finish(v1::JOB_STATE_FAILED, "out of memory", [&](v1::Job& job) {
       record_timings(job);
       job.set_error("out of memory");
     });
     if (!failed) finish_cancelled();
   } catch (const std::exception& e) {
-    remove_job_outputs(folder);
+    remove_partial_outputs();
     const std::string message = as_valid_utf8(e.what());
     const bool failed = finish(v1::JOB_STATE_FAILED, message, [&](v1::Job& job) {
       record_timings(job);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "image/image_io.h"
@@ -32,6 +33,8 @@ class JobRunner {
   struct Started {
     v1::RenderJob spec;
     std::shared_ptr<JobControl> control;
+    uint32_t attempt = 0;
+    std::set<int> finished_frames;  ///< a frame job's frames finished by earlier runs
   };
   /// Queued to running (durably); nullopt when it is not to run (cancelled while it waited, or the record could
   /// not be written).

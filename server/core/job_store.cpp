@@ -4,6 +4,7 @@
 
 #include "server/core/api_error.h"
 #include "server/core/durable_file.h"
+#include "server/core/frame_outputs.h"
 #include "server/core/ids.h"
 #include "server/core/job_outputs.h"
 #include "server/core/proto_json.h"
@@ -125,6 +126,10 @@ JobStore::Recovered JobStore::recover() {
     v1::Job& job = entry->job;
     entry->queued_since = now;
     if (job.queued_at().empty()) job.set_queued_at(job.created_at());  // a record of an older version
+    // A frame the process was writing when it ended is not in the record: its folder goes, the finished stay.
+    if (job.spec().has_frames() && !is_final_state(job.state())) {
+      remove_unfinished_frames(job_folder(job.id()), finished_frame_numbers(job));
+    }
     if (job.state() == v1::JOB_STATE_QUEUED || job.state() == v1::JOB_STATE_RUNNING) {
       change_state(job, v1::JOB_STATE_QUEUED, "requeued after a server restart");
       job.mutable_progress()->Clear();

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "server/core/api_error.h"
+#include "server/core/frame_range.h"
 #include "server/core/ids.h"
 #include "server/core/job_defaults.h"
 #include "server/core/job_store.h"
@@ -224,6 +225,11 @@ v1::RenderJob validate_job(const v1::RenderJob& spec, const JobBounds& bounds) {
   job.set_priority(checked_int(true, spec.priority(), 0, "priority", kMinJobPriority, kMaxJobPriority));
   if (!job.reference_job_id().empty() && !is_job_id(job.reference_job_id())) {
     refuse("referenceJobId", "is not a job id (32 lowercase hex digits)");
+  }
+  if (job.has_frames()) {
+    // As dacrt-render: one reference image cannot be compared with every frame of a sequence.
+    if (!job.reference_job_id().empty()) refuse("referenceJobId", "is not valid with frames (one reference, many frames)");
+    check_frame_fields(*job.mutable_frames());
   }
   return job;
 }

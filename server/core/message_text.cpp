@@ -80,4 +80,21 @@ std::string quoted_for_message(const std::string& text) {
   return out + "'";
 }
 
+namespace {
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  if (from.empty()) return;
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+}  // namespace
+
+std::string without_folder(std::string message, const std::filesystem::path& folder) {
+  replace_all(message, folder.string() + "/", "");
+  replace_all(message, folder.string(), "the upload");
+  return as_valid_utf8(message);
+}
+
 }  // namespace dacrt::server

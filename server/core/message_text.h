@@ -3,6 +3,7 @@
 // messages (which quote bytes of the file that failed). Proto strings and JSON must be valid UTF-8, and a message
 // must stay readable, so such text passes through here first.
 
+#include <filesystem>
 #include <string>
 
 namespace dacrt::server {
@@ -16,5 +17,10 @@ std::string as_valid_utf8(const std::string& text);
 /// `text` safe to quote in a message: in single quotes, at most 120 characters, bytes outside printable ASCII
 /// (and the quote and backslash) as \xNN.
 std::string quoted_for_message(const std::string& text);
+
+/// The loader names the files it read by their path; a client knows them by their names. `message` with the
+/// stored scene's `folder` taken out (its files by their names, the folder itself "the upload"), as valid UTF-8
+/// (the loader's messages may quote bytes of a broken file).
+std::string without_folder(std::string message, const std::filesystem::path& folder);
 
 }  // namespace dacrt::server

@@ -47,6 +47,11 @@ std::string label(const char* key, const std::string& value) {
 
 }  // namespace
 
+void Metrics::count_frame() {
+  std::lock_guard lock(mutex_);
+  ++frames_rendered_;
+}
+
 void Metrics::count_submitted() {
   std::lock_guard lock(mutex_);
   ++submitted_;
@@ -104,6 +109,8 @@ std::string Metrics::text(const MetricGauges& g) const {
   out.sample("dacrt_scenes", "", double(g.scenes));
 
   std::lock_guard lock(mutex_);
+  out.family("dacrt_frames_rendered_total", "counter", "Frames of frame jobs rendered and written by this process.");
+  out.sample("dacrt_frames_rendered_total", "", double(frames_rendered_));
   out.family("dacrt_jobs_submitted_total", "counter", "Jobs accepted (idempotent replays not counted).");
   out.sample("dacrt_jobs_submitted_total", "", double(submitted_));
   out.family("dacrt_jobs_idempotent_replays_total", "counter",

@@ -31,6 +31,9 @@ class Metrics {
   void count_finished(const std::string& state, double run_seconds);
   /// A succeeded render: its rays and the render() call's seconds, by method.
   void add_render(const std::string& method, uint64_t rays, double render_seconds);
+  /// A frame of a frame job rendered and written (each frame once: a resumed job does not render its finished
+  /// frames again).
+  void count_frame();
   /// Mean run time of recent jobs (an exponential moving average), for Retry-After; 0 before the first job.
   double recent_job_seconds() const;
 
@@ -39,6 +42,7 @@ class Metrics {
  private:
   mutable std::mutex mutex_;
   uint64_t submitted_ = 0;
+  uint64_t frames_rendered_ = 0;
   uint64_t idempotent_replays_ = 0;
   uint64_t scenes_uploaded_ = 0;
   uint64_t scene_uploads_deduplicated_ = 0;

@@ -56,21 +56,6 @@ void write_plain_file(const std::filesystem::path& path, const std::string& byte
   if (!out) throw ApiError(ErrorCode::internal, "cannot write the uploaded file '" + path.string() + "'");
 }
 
-void replace_all(std::string& text, const std::string& from, const std::string& to) {
-  if (from.empty()) return;
-  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
-}
-
-/// The loader names the files it read by their path; a client knows them by their names. Its messages may quote
-/// bytes of a broken file, so they are made valid UTF-8 too.
-std::string without_folder(std::string message, const std::filesystem::path& folder) {
-  replace_all(message, folder.string() + "/", "");
-  replace_all(message, folder.string(), "the upload");
-  return as_valid_utf8(message);
-}
-
 std::string strip_hash_prefix(const std::string& hash) {
   constexpr std::string_view prefix = "sha256:";
   return hash.starts_with(prefix) ? hash.substr(prefix.size()) : hash;
@@ -319,6 +304,7 @@ void SceneStore::remove(const std::string& id) {
   sync_directory(scenes_folder_);
   scenes_.erase(found);
   cache_.remove_if([&](const auto& item) { return item.first == id; });
+  animations_.erase(id);
   std::filesystem::remove_all(doomed, error);  // already gone from the service; a failure only leaves garbage
 }
 
@@ -339,30 +325,60 @@ void SceneStore::remember(const std::string& id, std::shared_ptr<const RenderSce
   while (cache_.size() > cache_capacity_) cache_.pop_back();
 }
 
+SceneStore::Located SceneStore::locate(const std::string& id) const {
+  const auto found = scenes_.find(id);
+  if (found == scenes_.end()) {
+    throw ApiError(ErrorCode::not_found, "the scene '" + id + "' no longer exists (it was deleted)", "sceneId");
+  }
+  // Records written before scenes had names of their own kept the scene file's name in `name`.
+  const v1::Scene& stored = found->second.scene;
+  return {found->second.folder, stored.file().empty() ? stored.name() : stored.file(), stored.builtin()};
+}
+
 SceneForJob SceneStore::load(const std::string& id) {
-  std::filesystem::path path, found_folder;
-  std::string file;  // the scene file's path inside the upload
+  Located located;
   {
     std::lock_guard lock(mutex_);
-    const auto found = scenes_.find(id);
-    if (found == scenes_.end()) {
-      throw ApiError(ErrorCode::not_found, "the scene '" + id + "' no longer exists (it was deleted)", "sceneId");
-    }
-    const std::string hash = found->second.scene.builtin() ? cornell_hash_ : "sha256:" + id;
+    located = locate(id);
+    const std::string hash = located.builtin ? cornell_hash_ : "sha256:" + id;
     if (std::shared_ptr<const RenderScene> scene = cached(id)) return {scene, hash, true};
-    // Records written before scenes had names of their own kept the scene file's name in `name`.
-    const v1::Scene& stored = found->second.scene;
-    file = stored.file().empty() ? stored.name() : stored.file();
-    path = found->second.folder / file;
-    found_folder = found->second.folder;
   }
-  RenderScene scene = load_render_scene(path.string(), scene_options());
-  scene.source = file;
-  for (std::string& warning : scene.warnings) warning = without_folder(warning, found_folder);
+  RenderScene scene = load_render_scene((located.folder / located.file).string(), scene_options());
+  scene.source = located.file;
+  for (std::string& warning : scene.warnings) warning = without_folder(warning, located.folder);
   auto shared = std::make_shared<const RenderScene>(std::move(scene));
   std::lock_guard lock(mutex_);
   if (scenes_.contains(id)) remember(id, shared);
   return {shared, "sha256:" + id, false};
+}
+
+std::vector<AnimationSummary> SceneStore::animations(const std::string& id) {
+  Located located;
+  {
+    std::lock_guard lock(mutex_);
+    if (const auto found = animations_.find(id); found != animations_.end()) return found->second;
+    if (!scenes_.contains(id)) return {};
+    located = locate(id);
+  }
+  if (located.builtin) return {};
+  std::vector<AnimationSummary> animations = list_animations((located.folder / located.file).string());
+  std::lock_guard lock(mutex_);
+  if (scenes_.contains(id)) animations_[id] = animations;
+  return animations;
+}
+
+AnimatedSceneForJob SceneStore::animated(const std::string& id, size_t animation_index) {
+  Located located;
+  {
+    std::lock_guard lock(mutex_);
+    located = locate(id);
+  }
+  if (located.builtin) {
+    throw ApiError(ErrorCode::invalid_argument, "frames: the built-in scene '" + id + "' has no animation", "frames");
+  }
+  return {std::make_unique<FramePoser>(located.folder / located.file, animation_index, scene_options(), located.file,
+                                       located.folder),
+          "sha256:" + id};
 }
 
 }  // namespace dacrt::server

@@ -20,6 +20,7 @@
 #include "scene/gltf_render_scene_loader.h"
 #include "scene/render_scene.h"
 #include "server/core/backend.h"
+#include "server/core/frame_poser.h"
 #include "server/core/service_config.h"
 
 namespace dacrt::server {
@@ -29,6 +30,12 @@ struct SceneForJob {
   std::shared_ptr<const RenderScene> scene;  ///< source: the uploaded file's name (or "builtin:cornell")
   std::string hash;                          ///< "sha256:" + 64 hex digits, as dacrt-render writes it
   bool from_cache = false;                   ///< false: it was loaded from disk for this call
+};
+
+/// A frame job's scene: posed per frame, and its dacrt/sceneHash.
+struct AnimatedSceneForJob {
+  std::unique_ptr<FramePoser> poser;
+  std::string hash;
 };
 
 class SceneStore {
@@ -50,12 +57,27 @@ class SceneStore {
   /// The scene for a job, from the cache or loaded from its files. ApiError(not_found) when it no longer exists;
   /// the loader's exceptions when its files became unreadable.
   SceneForJob load(const std::string& id);
+  /// The animations of a scene's file (list_animations), for a frame job's checks: none for the built-in scene
+  /// and for a scene that does not exist (the caller refuses that). Read once per scene, then remembered (a
+  /// stored scene never changes). SceneError when its file became unreadable.
+  std::vector<AnimationSummary> animations(const std::string& id);
+  /// The scene of a frame job, read once for the whole sequence and posed per frame at animation
+  /// `animation_index`. ApiError(not_found) when it no longer exists; ApiError(invalid_argument) for the
+  /// built-in scene (it does not move); the loader's exceptions otherwise.
+  AnimatedSceneForJob animated(const std::string& id, size_t animation_index);
 
  private:
   struct Stored {
     v1::Scene scene;
     std::filesystem::path folder;  ///< empty for built-in scenes
   };
+  /// Where a stored scene's file is (under mutex_): its folder, and the file's path inside the upload.
+  struct Located {
+    std::filesystem::path folder;
+    std::string file;
+    bool builtin = false;
+  };
+  Located locate(const std::string& id) const;  // ApiError(not_found); with mutex_ held
 
   void read_stored_scenes();
   TextureLimits texture_limits() const;
@@ -74,6 +96,7 @@ class SceneStore {
   std::shared_ptr<const RenderScene> cornell_;
   std::string cornell_hash_;
   std::list<std::pair<std::string, std::shared_ptr<const RenderScene>>> cache_;  ///< most recently used first
+  std::map<std::string, std::vector<AnimationSummary>> animations_;  ///< by scene id, once read
 };
 
 }  // namespace dacrt::server

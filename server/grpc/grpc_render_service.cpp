@@ -196,23 +196,29 @@ grpc::Status GrpcRenderService::ListJobs(grpc::ServerContext* context, const v1:
 grpc::Status GrpcRenderService::GetImage(grpc::ServerContext* context, const v1::GetImageRequest* request,
                                          grpc::ServerWriter<v1::ImageChunk>* writer) {
   return answer_call(backend_, token_, *context, [&] {
+    // A frame's files (GetImageRequest.frame), or the job's own.
+    const auto locate = [&](v1::OutputKind kind) {
+      return request->has_frame() ? backend_.frame_output_file(request->job_id(), request->frame(), kind)
+                                  : backend_.output_file(request->job_id(), kind);
+    };
     if (!request->view().empty() || request->has_exposure() || !request->layer().empty()) {
       if (request->kind() != v1::OUTPUT_KIND_PREVIEW_PNG) {
         throw ApiError(ErrorCode::invalid_argument, "view, exposure and layer are for kind OUTPUT_KIND_PREVIEW_PNG only",
                        !request->view().empty() ? "view" : request->has_exposure() ? "exposure" : "layer");
       }
-      const OutputFile exr = backend_.output_file(request->job_id(), v1::OUTPUT_KIND_EXR);
+      const OutputFile exr = locate(v1::OUTPUT_KIND_EXR);
       return stream_bytes(preview_png_of(exr, request->view(), request->exposure(), request->layer()), "image/png",
                           *context, *writer);
     }
-    return stream_file(backend_.output_file(request->job_id(), request->kind()), *context, *writer);
+    return stream_file(locate(request->kind()), *context, *writer);
   });
 }
 
 grpc::Status GrpcRenderService::GetStatistics(grpc::ServerContext* context, const v1::GetStatisticsRequest* request,
                                               v1::Statistics* response) {
   return answer_call(backend_, token_, *context, [&] {
-    *response = backend_.statistics(request->job_id());
+    *response = request->has_frame() ? backend_.frame_statistics(request->job_id(), request->frame())
+                                     : backend_.statistics(request->job_id());
     return grpc::Status::OK;
   });
 }

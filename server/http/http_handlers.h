@@ -44,6 +44,9 @@ void handle_requeue_job(HttpContext& context, const httplib::Request& request, h
 // A job's files (job_output_handlers.cpp): streamed from disk with their Content-Type and Content-Length.
 void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
                        v1::OutputKind kind);
+/// GET /v1/jobs/{id}/frames/{frame}/...: a frame job's frame, as handle_job_output serves the job's files.
+void handle_frame_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
+                         v1::OutputKind kind);
 
 // Server-sent events of a job's changes (job_event_stream.cpp).
 void handle_job_events(HttpContext& context, const httplib::Request& request, httplib::Response& response);

@@ -310,6 +310,19 @@ struct HttpServer::Impl {
           });
           break;
         case RouteId::job_events: add(route, handle_job_events); break;
+        case RouteId::frame_image:
+          add(route, [](HttpContext& c, const Request& q, Response& r) { handle_frame_output(c, q, r, v1::OUTPUT_KIND_EXR); });
+          break;
+        case RouteId::frame_statistics:
+          add(route, [](HttpContext& c, const Request& q, Response& r) {
+            handle_frame_output(c, q, r, v1::OUTPUT_KIND_STATS_JSON);
+          });
+          break;
+        case RouteId::frame_preview:
+          add(route, [](HttpContext& c, const Request& q, Response& r) {
+            handle_frame_output(c, q, r, v1::OUTPUT_KIND_PREVIEW_PNG);
+          });
+          break;
         case RouteId::list_methods: add(route, handle_list_methods); break;
         case RouteId::health: add(route, handle_health); break;
         case RouteId::metrics: add(route, handle_metrics); break;

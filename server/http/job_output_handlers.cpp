@@ -2,7 +2,7 @@
 // (an EXR of a large render is hundreds of megabytes) with their Content-Type and Content-Length.
 // preview.png?view=V&exposure=STOPS renders the preview again from the job's EXR with that view transform and
 // exposure, and &layer=albedo|normal|depth from one of its AOV layers; without them the stored preview (standard
-// view, exposure 0) is sent.
+// view, exposure 0) is sent. /v1/jobs/{id}/frames/{frame}/... serve a frame job's frame the same way.
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <unistd.h>
@@ -40,8 +41,12 @@ double exposure_parameter(const std::string& text) {
 
 }  // namespace
 
-void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
-                       v1::OutputKind kind) {
+namespace {
+
+/// Serves one of a job's files: `locate(kind)` says which (the job's own or a frame's). preview.png with view,
+/// exposure or layer is made again from the EXR `locate` gives.
+void serve_output(const httplib::Request& request, httplib::Response& response, v1::OutputKind kind,
+                  const std::function<OutputFile(v1::OutputKind)>& locate) {
   if (kind == v1::OUTPUT_KIND_PREVIEW_PNG) {
     check_query_parameters(request, {"view", "exposure", "layer"});
     if (request.has_param("view") || request.has_param("exposure") || request.has_param("layer")) {
@@ -52,7 +57,7 @@ void handle_job_output(HttpContext& context, const httplib::Request& request, ht
         throw ApiError(ErrorCode::invalid_argument, "layer: empty (color, albedo, normal or depth)", "layer");
       }
       const double exposure = request.has_param("exposure") ? exposure_parameter(request.get_param_value("exposure")) : 0.0;
-      const OutputFile exr = context.backend.output_file(checked_job_id(request), v1::OUTPUT_KIND_EXR);
+      const OutputFile exr = locate(v1::OUTPUT_KIND_EXR);
       response.set_content(preview_png_of(exr, request.get_param_value("view"), exposure, request.get_param_value("layer")),
                            "image/png");
       return;
@@ -60,7 +65,7 @@ void handle_job_output(HttpContext& context, const httplib::Request& request, ht
   } else {
     check_query_parameters(request, {});
   }
-  const OutputFile output = context.backend.output_file(checked_job_id(request), kind);
+  const OutputFile output = locate(kind);
   // Opened here, before the status line goes out, so that a missing file is a clean 500 and not a cut response.
   // Outputs are renamed into place once complete and never rewritten, so the open file stays what it was.
   auto file = std::make_shared<std::ifstream>(output.path, std::ios::binary);
@@ -78,6 +83,22 @@ void handle_job_output(HttpContext& context, const httplib::Request& request, ht
         if (got <= 0) return false;  // the file shrank: end the response, the client sees it short
         return sink.write(buffer.data(), size_t(got));
       });
+}
+
+}  // namespace
+
+void handle_job_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
+                       v1::OutputKind kind) {
+  // The ids are read when the file is looked up, after the query's check, as for every route.
+  serve_output(request, response, kind,
+               [&](v1::OutputKind k) { return context.backend.output_file(checked_job_id(request), k); });
+}
+
+void handle_frame_output(HttpContext& context, const httplib::Request& request, httplib::Response& response,
+                         v1::OutputKind kind) {
+  serve_output(request, response, kind, [&](v1::OutputKind k) {
+    return context.backend.frame_output_file(checked_job_id(request), checked_frame_number(request), k);
+  });
 }
 
 }  // namespace dacrt::server

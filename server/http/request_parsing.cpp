@@ -71,6 +71,14 @@ std::string checked_job_id(const httplib::Request& request) {
   return id;
 }
 
+int checked_frame_number(const httplib::Request& request) {
+  const std::string text = request.matches[2];
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+    throw ApiError(ErrorCode::not_found, "frame: " + quote_request_text(text) + " is not a frame number", "frame");
+  }
+  return std::stoi(text);
+}
+
 std::string checked_scene_id(const httplib::Request& request) {
   const std::string id = request.matches[1];
   if (!is_scene_id(id)) {

@@ -31,6 +31,9 @@ std::string read_body(const httplib::ContentReader& reader, uint64_t limit);
 /// Ids from the path: refused with 404 unless they have the id's form (no lookup, and never a path, is made
 /// from anything else).
 std::string checked_job_id(const httplib::Request& request);
+/// The {frame} of a frame route (the second path parameter): a frame number, decimal digits; else
+/// ApiError(not_found) naming "frame".
+int checked_frame_number(const httplib::Request& request);
 std::string checked_scene_id(const httplib::Request& request);
 
 /// Every value of the query parameter `name`, percent-decoded, in order, read from the request target itself:
