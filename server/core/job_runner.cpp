@@ -85,6 +85,10 @@ std::optional<JobRunner::Started> JobRunner::start(const std::string& id, int wo
                            std::to_string(e.job.attempts()) + ")");
           e.job.mutable_progress()->Clear();
           e.job.mutable_progress()->set_phase("load");
+          if (e.job.spec().has_frames()) {  // a frame job's count from its first running snapshot on
+            e.job.mutable_progress()->set_frames_total(int(frame_numbers(e.job.spec().frames()).size()));
+            e.job.mutable_progress()->set_frames_done(e.job.finished_frames_size());
+          }
           e.job.mutable_timings()->Clear();
           e.job.mutable_timings()->set_queued_ms(ms_between(e.queued_since, now));
           e.job.clear_error();

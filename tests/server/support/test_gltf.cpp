@@ -36,6 +36,14 @@ class BufferBuilder {
     accessors_.push_back({{"bufferView", view}, {"componentType", 5123}, {"count", indices.size()}, {"type", "SCALAR"}});
     return int(accessors_.size()) - 1;
   }
+  /// Keyframe times as a float SCALAR accessor (with the min and max glTF requires of animation inputs).
+  int add_times(const std::vector<float>& times) {
+    const int view = add_view(times.data(), times.size() * sizeof(float), 0);
+    accessors_.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", times.size()}, {"type", "SCALAR"},
+                          {"min", {*std::min_element(times.begin(), times.end())}},
+                          {"max", {*std::max_element(times.begin(), times.end())}}});
+    return int(accessors_.size()) - 1;
+  }
   const std::string& bytes() const { return bytes_; }
   const Json& views() const { return views_; }
   const Json& accessors() const { return accessors_; }
@@ -43,7 +51,8 @@ class BufferBuilder {
  private:
   int add_view(const void* data, size_t size, int target) {
     while (bytes_.size() % 4 != 0) bytes_.push_back('\0');  // accessors of floats must be 4-byte aligned
-    views_.push_back({{"buffer", 0}, {"byteOffset", bytes_.size()}, {"byteLength", size}, {"target", target}});
+    views_.push_back({{"buffer", 0}, {"byteOffset", bytes_.size()}, {"byteLength", size}});
+    if (target != 0) views_.back()["target"] = target;  // 0: animation data, which has no target
     bytes_.append(static_cast<const char*>(data), size);
     return int(views_.size()) - 1;
   }
@@ -80,8 +89,9 @@ void add_box(std::vector<float>& xyz, std::vector<uint16_t>& indices) {
   }
 }
 
-/// The scene's JSON (without buffers) and its binary buffer.
-Json scene_json(std::string* bin) {
+/// The scene's JSON (without buffers) and its binary buffer. `animation_seconds` > 0: two animations of the box
+/// over [0, animation_seconds], "slide" (x from -0.5 to 0.5) and "hop" (y from 0 to 0.5), both LINEAR.
+Json scene_json(std::string* bin, double animation_seconds = 0.0) {
   BufferBuilder buffer;
   const int floor_positions = buffer.add_positions({-1, 0, -1, 1, 0, -1, 1, 0, 1, -1, 0, 1});
   const int floor_indices = buffer.add_indices({0, 2, 1, 0, 3, 2});  // facing +y
@@ -90,6 +100,17 @@ Json scene_json(std::string* bin) {
   add_box(box_xyz, box_indices);
   const int box_positions = buffer.add_positions(box_xyz);
   const int box_index_accessor = buffer.add_indices(box_indices);
+  Json animations = Json::array();
+  if (animation_seconds > 0) {
+    const int times = buffer.add_times({0.f, float(animation_seconds)});
+    for (const auto& [name, to] : {std::pair{"slide", std::vector<float>{-0.5f, 0, 0, 0.5f, 0, 0}},
+                                   std::pair{"hop", std::vector<float>{0, 0, 0, 0, 0.5f, 0}}}) {
+      const int values = buffer.add_positions(to);
+      animations.push_back({{"name", name},
+                            {"samplers", {{{"input", times}, {"output", values}, {"interpolation", "LINEAR"}}}},
+                            {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}}});
+    }
+  }
   *bin = buffer.bytes();
 
   const double tilt = -20.0 * M_PI / 180.0;  // the camera looks 20 degrees down
@@ -123,6 +144,7 @@ Json scene_json(std::string* bin) {
       {"bufferViews", buffer.views()},
       {"accessors", buffer.accessors()},
   };
+  if (!animations.empty()) doc["animations"] = animations;
   return doc;
 }
 
@@ -132,11 +154,8 @@ void append_u32(std::string& out, uint32_t value) {
   out.append(bytes, 4);
 }
 
-}  // namespace
-
-std::string make_test_glb() {
-  std::string bin;
-  Json doc = scene_json(&bin);
+/// The GLB container of `doc` and its buffer.
+std::string glb_of(Json doc, std::string bin) {
   doc["buffers"] = {{{"byteLength", bin.size()}}};
   std::string json = doc.dump();
   while (json.size() % 4 != 0) json.push_back(' ');  // the JSON chunk is padded with spaces
@@ -151,6 +170,20 @@ std::string make_test_glb() {
   append_u32(glb, 0x004E4942);  // "BIN\0"
   glb += bin;
   return glb;
+}
+
+}  // namespace
+
+std::string make_test_glb() {
+  std::string bin;
+  Json doc = scene_json(&bin);
+  return glb_of(std::move(doc), std::move(bin));
+}
+
+std::string make_animated_test_glb(double seconds) {
+  std::string bin;
+  Json doc = scene_json(&bin, seconds);
+  return glb_of(std::move(doc), std::move(bin));
 }
 
 std::string make_test_gltf(const std::string& bin_name, std::string* bin) {

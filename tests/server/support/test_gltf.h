@@ -14,6 +14,9 @@ using FolderFile = std::pair<std::string, std::string>;
 
 /// A .glb: a unit quad floor (2 triangles) and a box (12 triangles) under a point light, with one camera.
 std::string make_test_glb();
+/// The same scene with two animations of the box over [0, seconds]: 0 "slide" (x from -0.5 to 0.5) and 1 "hop"
+/// (y from 0 to 0.5), LINEAR: a frame job's scene (frames 0 to seconds x fps).
+std::string make_animated_test_glb(double seconds = 10.0);
 /// The same scene as a .gltf whose buffer is the external file `bin_name`; *bin receives that file's bytes.
 std::string make_test_gltf(const std::string& bin_name, std::string* bin);
 
