@@ -50,3 +50,47 @@ def zip_folder(folder: Path, archive: Path) -> Path:
             if file.is_file():
                 out.write(file, f"{folder.name}/{file.relative_to(folder).as_posix()}")
     return archive
+
+
+def write_animated_gltf(folder: Path, *, seconds: float = 2.0) -> Path:
+    """folder/animated.gltf (its buffer a data: URI): the emissive quad of write_quad_gltf sliding along x over
+    [0, seconds] (animation 0 "slide", LINEAR), for frame jobs (frames 0 to seconds x fps)."""
+    import base64
+
+    positions = [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)]
+    indices = [0, 1, 2, 0, 2, 3]
+    times = [0.0, seconds]
+    moves = [(-0.5, 0.0, 0.0), (0.5, 0.0, 0.0)]
+    data = (b"".join(struct.pack("<3f", *p) for p in positions) + struct.pack("<6H", *indices)
+            + struct.pack("<2f", *times) + b"".join(struct.pack("<3f", *m) for m in moves))  # fmt: skip
+    document: dict[str, object] = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "materials": [{"emissiveFactor": [1.0, 1.0, 1.0]}],
+        "buffers": [{"uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode(),
+                     "byteLength": len(data)}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+            {"buffer": 0, "byteOffset": 48, "byteLength": 12},
+            {"buffer": 0, "byteOffset": 60, "byteLength": 8},
+            {"buffer": 0, "byteOffset": 68, "byteLength": 24},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
+            {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
+            {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0], "max": [seconds]},
+            {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"},
+        ],
+        "animations": [{
+            "name": "slide",
+            "samplers": [{"input": 2, "output": 3, "interpolation": "LINEAR"}],
+            "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}],
+        }],
+    }  # fmt: skip
+    path = folder / "animated.gltf"
+    path.write_text(json.dumps(document))
+    return path

@@ -7,7 +7,7 @@ import os
 import time
 from collections.abc import AsyncIterator, Iterator, Mapping
 from pathlib import Path
-from typing import Any, NoReturn, TypeVar
+from typing import Any, Literal, NoReturn, TypeVar
 
 import httpx
 from httpx_sse import ServerSentEvent, aconnect_sse, connect_sse
@@ -18,6 +18,7 @@ from ._images import Image, read_exr
 from ._retry import RetryPolicy, retry_delay, should_retry_status
 from ._uploads import build_upload
 from .models import (
+    FinishedFrame,
     Job,
     JobState,
     ListJobsResponse,
@@ -40,6 +41,8 @@ WATCH_RECONNECT_FOR = 120.0
 
 M = TypeVar("M", bound=BaseModel)
 JobLike = RenderJob | Mapping[str, Any]
+#: The files of one frame of a frame job (``GET /v1/jobs/{id}/frames/{n}/<file>``).
+FrameFile = Literal["image.exr", "preview.png", "stats.json"]
 
 
 def _user_agent() -> str:
@@ -84,6 +87,12 @@ def _check_job_id(job_id: str) -> str:
     if not job_id or "/" in job_id:
         raise ValueError(f"not a job id: {job_id!r}")
     return job_id
+
+
+def _frame_path(job_id: str, frame: int, file: FrameFile) -> str:
+    if frame < 0:
+        raise ValueError(f"not a frame number: {frame}")
+    return f"/v1/jobs/{_check_job_id(job_id)}/frames/{int(frame)}/{file}"
 
 
 def _end_of_wait(job: Job, raise_on_failure: bool) -> Job:
@@ -452,6 +461,36 @@ class Client(_Base):
         """The full statistics report (stats.json, the file dacrt-render --stats writes) as a model."""
         return StatsReport.model_validate_json(self.statistics_json(job_id))
 
+    # -- a frame job's frames ----------------------------------------------------------------------------------
+
+    def frames(self, job_id: str) -> list[FinishedFrame]:
+        """A frame job's finished frames (in frame order): their files can be downloaded in any state, also
+        while the job runs and after it was cancelled."""
+        return self.job(job_id).finished_frames
+
+    def frame_bytes(
+        self,
+        job_id: str,
+        frame: int,
+        file: FrameFile = "image.exr",
+        *,
+        view: str | None = None,
+        exposure: float | None = None,
+        layer: str | None = None,
+    ) -> bytes:
+        """One file of a finished frame; a frame the job lacks or has not finished raises NotFoundError. The
+        preview takes ``view``, ``exposure`` and ``layer`` as :meth:`preview` does."""
+        params = _preview_params(view, exposure, layer)
+        return self._request("GET", _frame_path(job_id, frame, file), params=params).content
+
+    def frame_image(self, job_id: str, frame: int) -> Image:
+        """A frame's EXR as numpy arrays, with dacrt/frame, dacrt/animationTime and dacrt/animation."""
+        return read_exr(self.frame_bytes(job_id, frame))
+
+    def save_frame(self, job_id: str, frame: int, path: str | Path, file: FrameFile = "image.exr") -> Path:
+        """Writes one file of a finished frame to ``path`` (a temporary name, then renamed)."""
+        return _write_atomically(Path(path), self.frame_bytes(job_id, frame, file))
+
     # -- discovery -------------------------------------------------------------------------------------------
 
     def methods(self) -> list[Method]:
@@ -673,6 +712,28 @@ class AsyncClient(_Base):
 
     async def statistics(self, job_id: str) -> StatsReport:
         return StatsReport.model_validate_json(await self.statistics_json(job_id))
+
+    async def frames(self, job_id: str) -> list[FinishedFrame]:
+        return (await self.job(job_id)).finished_frames
+
+    async def frame_bytes(
+        self,
+        job_id: str,
+        frame: int,
+        file: FrameFile = "image.exr",
+        *,
+        view: str | None = None,
+        exposure: float | None = None,
+        layer: str | None = None,
+    ) -> bytes:
+        params = _preview_params(view, exposure, layer)
+        return (await self._request("GET", _frame_path(job_id, frame, file), params=params)).content
+
+    async def frame_image(self, job_id: str, frame: int) -> Image:
+        return read_exr(await self.frame_bytes(job_id, frame))
+
+    async def save_frame(self, job_id: str, frame: int, path: str | Path, file: FrameFile = "image.exr") -> Path:
+        return _write_atomically(Path(path), await self.frame_bytes(job_id, frame, file))
 
     async def methods(self) -> list[Method]:
         return (await self._get_model("/v1/methods", ListMethodsResponse)).methods

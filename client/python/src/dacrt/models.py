@@ -22,6 +22,8 @@ __all__ = [
     "Environment",
     "ErrorBody",
     "ErrorDetail",
+    "FinishedFrame",
+    "FrameRange",
     "Job",
     "JobProgress",
     "JobState",
@@ -167,6 +169,34 @@ class Environment(_Model):
     auto: bool | None = None
 
 
+class FrameRange(_Model):
+    """A sequence of the scene's animation: frames ``start``, ``start + step``, ... ``end`` (inclusive), frame n at
+    n / fps seconds, as ``dacrt-render --frames A-B:STEP --fps F --animation X``. Unset fields take the server's
+    defaults (step 1, fps 24, the scene's first animation)."""
+
+    start: int = 0
+    end: int = 0
+    step: int | None = None
+    fps: float | None = None
+    animation: str | None = None  # a name or an index
+
+    @property
+    def frames(self) -> list[int]:
+        """The frame numbers of the range."""
+        return list(range(self.start, self.end + 1, self.step or 1))
+
+    @classmethod
+    def parse(cls, text: str, fps: float | None = None, animation: str | None = None) -> FrameRange:
+        """``A-B`` or ``A-B:STEP`` (dacrt-render's --frames); the checks are the server's."""
+        head, _, step = text.strip().partition(":")
+        first, sep, last = head.partition("-")
+        try:
+            return cls(start=int(first), end=int(last if sep else first), step=int(step) if step else None,
+                       fps=fps, animation=animation)
+        except ValueError:
+            raise ValueError(f"expected A-B or A-B:STEP (frame numbers from 0), got {text!r}") from None
+
+
 class RenderJob(_Model):
     """What to render. Fields left as None take the server's defaults (``GET /v1/methods``)."""
 
@@ -187,6 +217,8 @@ class RenderJob(_Model):
     priority: int | None = None
     # A succeeded job of the same size: the error against its image goes into statistics.vs_reference.
     reference_job_id: str | None = None
+    # A sequence of the scene's animation instead of one image; per-frame outputs at /v1/jobs/{id}/frames/{n}/.
+    frames: FrameRange | None = None
 
 
 class StateChange(_Model):
@@ -200,6 +232,20 @@ class JobProgress(_Model):
     phase: Phase = "queued"
     bounce: int = 0
     eta_seconds: float | None = None
+    # A frame job: frames finished (this and earlier runs) of all, and the frame rendering now.
+    frames_done: int = 0
+    frames_total: int = 0
+    frame: int | None = None
+
+
+class FinishedFrame(_Model):
+    """A frame of a frame job whose files are on disk; a resumed job never renders it again."""
+
+    frame: int = 0
+    attempt: int = 0
+    finished_at: str = ""
+    render_ms: float = 0.0
+    animation_time: float = 0.0
 
 
 class Timings(_Model):
@@ -247,6 +293,7 @@ class Job(_Model):
     attempts: int = 0
     queued_at: str = ""
     warnings: list[str] = Field(default_factory=list)
+    finished_frames: list[FinishedFrame] = Field(default_factory=list)
 
 
 class ListJobsResponse(_Model):

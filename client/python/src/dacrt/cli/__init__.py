@@ -14,6 +14,7 @@ from .. import __version__
 from .._client import DEFAULT_TIMEOUT, Client
 from .._errors import JobError
 from ..models import Camera, Environment, Job, JobState, Radiance, RenderJob
+from ._frames import check_patterns, download_frames, frame_range
 from ._output import EXIT_INTERRUPTED, Output, fail, handled
 from ._ray import CpusPerTask, RayAddress, RenderExe
 
@@ -170,6 +171,15 @@ def render(
     out: Annotated[Path | None, typer.Option("--out", help="Where to write the EXR (default: JOB_ID.exr).")] = None,
     stats: Annotated[Path | None, typer.Option(help="Where to write the statistics JSON.")] = None,
     preview: Annotated[Path | None, typer.Option(help="Where to write the PNG preview.")] = None,
+    frames: Annotated[
+        str | None,
+        typer.Option(help="A-B[:STEP]: frames of the scene's animation, frame n at n / --fps s; each output's "
+                     "#### becomes the frame number (a --preview .gif without #### is the animated sequence)."),
+    ] = None,
+    fps: Annotated[float | None, typer.Option(help="Frames per second of --frames (the server's default: 24).")] = None,
+    animation: Annotated[
+        str | None, typer.Option(help="Which animation --frames plays: a name or an index (default: the first).")
+    ] = None,
     ray: RayAddress = None,
     tasks: Annotated[
         int | None, typer.Option(min=1, help="With --ray: sample ranges, one task each (default: one per CPU).")
@@ -190,7 +200,12 @@ def render(
         seed=seed, environment=_environment(environment),
         camera=Camera(index=camera) if camera is not None else None,
         name=name, labels=_labels(label), priority=priority,
+        frames=frame_range(frames, fps, animation),
     )  # fmt: skip
+    if job_spec.frames is not None:
+        if ray is not None:
+            raise typer.BadParameter("not with --ray (a frame job runs on the server)", param_hint="--frames")
+        check_patterns(job_spec.frames, {"--out": out, "--stats": stats, "--preview": preview})
     if ray is not None:
         from ._ray import render_on_ray
 
@@ -208,6 +223,16 @@ def render(
         job = _follow(client, job, output)
         if job.state is not JobState.SUCCEEDED:
             raise JobError(job)
+        if job_spec.frames is not None:
+            sequence = download_frames(client, job, out or Path(f"{job.id}.####.exr"), stats, preview)
+            if output.json:
+                output.data({"job": job, "files": sequence})
+            else:
+                output.info(f"{_describe(job)}; {len(job.finished_frames)} frames; "
+                            f"{time.monotonic() - started:.1f} s waited")  # fmt: skip
+                for kind, paths in sequence.items():
+                    typer.echo(f"{kind}: {paths if isinstance(paths, str) else ', '.join(paths)}")
+            return
         written: dict[str, str] = {}
         target = out if out is not None else Path(f"{job.id}.exr")
         written["image"] = str(client.save_image(job.id, target))
