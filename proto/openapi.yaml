@@ -341,6 +341,9 @@ paths:
     get:
       operationId: getJobImage
       summary: The rendered OpenEXR (32-bit float RGBA, AOV layers when asked for, dacrt/* metadata)
+      description: >-
+        For a frame job (RenderJob.frames), once it has succeeded: its last frame's EXR (every frame has its own
+        at /v1/jobs/{id}/frames/{frame}/image.exr).
       responses:
         '200':
           description: the file, the same dacrt-render writes for the same job
@@ -360,6 +363,7 @@ paths:
     get:
       operationId: getJobStatistics
       summary: The full statistics report (the file dacrt-render --stats writes)
+      description: For a frame job, once it has succeeded, its last frame's report.
       responses:
         '200':
           description: the report
@@ -381,7 +385,9 @@ paths:
       summary: An 8-bit sRGB PNG of the image through a view transform
       description: >-
         Without parameters, the preview the job wrote: the standard view transform (clamped, so radiance 1 is
-        white) at exposure 0. With view, exposure or layer, made again from the job's EXR.
+        white) at exposure 0. With view, exposure or layer, made again from the job's EXR. For a frame job that
+        has succeeded: an animated GIF of every frame at the range's fps (Content-Type image/gif); with view,
+        exposure or layer a PNG of its last frame.
       parameters:
         - name: view
           in: query
@@ -408,9 +414,86 @@ paths:
           content:
             image/png:
               schema: {type: string, format: binary}
+            image/gif:
+              schema: {type: string, format: binary}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/NotReady'}
+        default: {$ref: '#/components/responses/Error'}
+
+  /v1/jobs/{id}/frames/{frame}/image.exr:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+      - $ref: '#/components/parameters/FrameNumber'
+    get:
+      operationId: getFrameImage
+      summary: A finished frame's OpenEXR, with dacrt/frame, dacrt/animationTime and dacrt/animation
+      description: >-
+        Served in any state of the job once the frame is finished (Job.finishedFrames), also while the job runs
+        and after it was cancelled or failed; 404 naming the frame for a frame the job does not have or has not
+        finished, and for a job without frames.
+      responses:
+        '200':
+          description: the file, as dacrt-render --frames writes it for the same frame
+          headers:
+            Content-Length: {$ref: '#/components/headers/ContentLength'}
+          content:
+            image/x-exr:
+              schema: {type: string, format: binary}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        default: {$ref: '#/components/responses/Error'}
+
+  /v1/jobs/{id}/frames/{frame}/stats.json:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+      - $ref: '#/components/parameters/FrameNumber'
+    get:
+      operationId: getFrameStatistics
+      summary: A finished frame's statistics report
+      responses:
+        '200':
+          description: the report
+          headers:
+            Content-Length: {$ref: '#/components/headers/ContentLength'}
+          content:
+            application/json:
+              schema: {type: object, additionalProperties: true}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        default: {$ref: '#/components/responses/Error'}
+
+  /v1/jobs/{id}/frames/{frame}/preview.png:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+      - $ref: '#/components/parameters/FrameNumber'
+    get:
+      operationId: getFramePreview
+      summary: A finished frame's PNG preview (view, exposure and layer as for the job's preview)
+      parameters:
+        - name: view
+          in: query
+          required: false
+          schema: {type: string, enum: [standard, filmic, reinhard]}
+        - name: exposure
+          in: query
+          required: false
+          schema: {type: number, minimum: -64, maximum: 64}
+        - name: layer
+          in: query
+          required: false
+          schema: {type: string, enum: [color, albedo, normal, depth]}
+      responses:
+        '200':
+          description: the preview
+          headers:
+            Content-Length: {$ref: '#/components/headers/ContentLength'}
+          content:
+            image/png:
+              schema: {type: string, format: binary}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
         default: {$ref: '#/components/responses/Error'}
 
   /v1/jobs/{id}/events:
@@ -512,6 +595,12 @@ components:
       required: true
       description: 32 lowercase hex digits
       schema: {type: string, pattern: '^[0-9a-f]{32}$'}
+    FrameNumber:
+      name: frame
+      in: path
+      required: true
+      description: a frame number of a frame job's range (RenderJob.frames)
+      schema: {type: integer, minimum: 0, maximum: 999999999}
 
   # What a stateful client (or fuzzer) may call next with the id of a scene or job it got back.
   links:
@@ -769,7 +858,40 @@ components:
             a succeeded job of the same width and height: once rendered, this job's image is compared with its
             image and statistics.vsReference (and stats.json's "reference") get the RMSE, relative MSE and PSNR,
             as dacrt-render --reference computes them; 400 naming referenceJobId when the job does not exist, has
-            not succeeded or has another size. Empty: none
+            not succeeded or has another size. Empty: none. Not with frames
+        frames: {$ref: '#/components/schemas/FrameRange'}
+    FrameRange:
+      type: object
+      additionalProperties: false
+      description: |
+        A sequence of the scene's animation instead of one image, as dacrt-render --frames A-B:STEP --fps F
+        --animation X: frames start, start + step, ... up to end, frame n posed at n / fps seconds. Each frame
+        is rendered with the job's settings and written as its own EXR (dacrt/frame, dacrt/animationTime,
+        dacrt/animation), preview and statistics, served at /v1/jobs/{id}/frames/{frame}/. A restart, or a
+        requeue of a failed or cancelled job, resumes from the first unfinished frame (finished frames are never
+        rendered again). 400 naming the field for a negative start, an inverted range, a step below 1, an fps
+        outside (0, 1000], more than 10000 frames, an end past the animation's end at fps (frames.end), an
+        animation the scene does not have (frames.animation, listing its animations), and a scene without
+        animations (frames).
+      properties:
+        start: {type: integer, format: int32, minimum: 0, default: 0}
+        end: {type: integer, format: int32, minimum: 0, default: 0, description: the last frame (inclusive)}
+        step: {type: integer, format: int32, minimum: 1, default: 1}
+        fps: {type: number, format: double, exclusiveMinimum: 0, maximum: 1000, default: 24}
+        animation:
+          type: string
+          maxLength: 128
+          pattern: '^[ -~]*$'
+          description: the animation's name or index; empty the scene's first
+    FinishedFrame:
+      type: object
+      description: a frame of a frame job whose files are on disk (durably); a restart never renders it again
+      properties:
+        frame: {type: integer, format: int32}
+        attempt: {type: integer, format: int64, minimum: 0, description: the job's attempt that rendered it}
+        finishedAt: {type: string, format: date-time}
+        renderMs: {type: number, format: double}
+        animationTime: {type: number, format: double, description: seconds into the animation (frame / fps)}
 
     JobState:
       type: string
@@ -798,6 +920,12 @@ components:
           format: double
           minimum: 0
           description: seconds left by the renderer's estimate; absent until it has timed a first phase, 0 when done
+        framesDone:
+          type: integer
+          format: int32
+          description: a frame job's finished frames (in this and earlier runs); fraction is over the whole sequence
+        framesTotal: {type: integer, format: int32, description: a frame job's frame count}
+        frame: {type: integer, format: int32, description: the frame rendering now (absent between frames)}
     Timings:
       type: object
       properties:
@@ -857,6 +985,10 @@ components:
           description: >-
             what the user should know about the image: that it is black because nothing in the scene emits
             light and the environment is black, or that environment.auto lit it
+        finishedFrames:
+          type: array
+          items: {$ref: '#/components/schemas/FinishedFrame'}
+          description: a frame job's finished frames, in frame order
     ListJobsResponse:
       type: object
       properties:

@@ -28,6 +28,8 @@ MODELS: dict[str, type[BaseModel]] = {
     "Camera": models.Camera,
     "Environment": models.Environment,
     "RenderJob": models.RenderJob,
+    "FrameRange": models.FrameRange,
+    "FinishedFrame": models.FinishedFrame,
     "StateChange": models.StateChange,
     "JobProgress": models.JobProgress,
     "Timings": models.Timings,
