@@ -1,5 +1,7 @@
 #include "server/core/frame_outputs.h"
 
+#include <algorithm>
+
 #include "server/core/durable_file.h"
 #include "server/core/job_outputs.h"
 
@@ -58,7 +60,21 @@ void remove_unfinished_frames(const std::filesystem::path& job_folder, const std
 }
 
 void write_sequence_preview(const std::filesystem::path& job_folder, const std::vector<int>& frames, double fps) {
-  (void)job_folder, (void)frames, (void)fps;  // INTERIM: the GIF writer lands on main (engine/image)
+  // Read back from the frames' EXRs (a resumed sequence rendered some of them in an earlier process). At most
+  // kMaxGifFrames of them, evenly spaced, so that a long sequence's preview stays small in memory and on disk.
+  constexpr size_t kMaxGifFrames = 240;
+  const size_t stride = (frames.size() + kMaxGifFrames - 1) / kMaxGifFrames;
+  std::vector<ImageRGBA> images;
+  for (size_t i = 0; i < frames.size(); i += stride) {
+    images.push_back(read_image(output_path(frame_folder(job_folder, frames[i]), v1::OUTPUT_KIND_EXR).string()));
+  }
+  // Frames are 1 / fps s apart in the animation, step frames apart in the range; GIF plays at most 100 a second.
+  const int step = frames.size() > 1 ? frames[1] - frames[0] : 1;
+  const double gif_fps = std::min(100.0, fps / double(step * int(stride)));
+  const std::filesystem::path gif = sequence_preview_path(job_folder);
+  write_animated_gif(gif.string(), images, gif_fps);
+  sync_file(gif);
+  sync_directory(job_folder);
 }
 
 }  // namespace dacrt::server
