@@ -230,7 +230,8 @@ struct HttpServer::Impl {
     });
   }
 
-  using PlainHandler = void (*)(HttpContext&, const Request&, Response&);
+  // A std::function: the output routes bind the kind of file they serve.
+  using PlainHandler = std::function<void(HttpContext&, const Request&, Response&)>;
   using ReadingHandler = void (*)(HttpContext&, const Request&, Response&, const httplib::ContentReader&);
 
   void add(const HttpRoute& route, PlainHandler handler) {
@@ -246,6 +247,12 @@ struct HttpServer::Impl {
     } else {
       throw std::logic_error("no plain handler for " + route.method + " " + route.path_template);
     }
+  }
+
+  /// A route that serves one kind of a job's (or a frame's) files.
+  using OutputHandler = void (*)(HttpContext&, const Request&, Response&, v1::OutputKind);
+  void add_output(const HttpRoute& route, OutputHandler handler, v1::OutputKind kind) {
+    add(route, [handler, kind](HttpContext& c, const Request& q, Response& r) { handler(c, q, r, kind); });
   }
 
   void add_reading(const HttpRoute& route, ReadingHandler handler) {
@@ -296,33 +303,13 @@ struct HttpServer::Impl {
         case RouteId::delete_job: add(route, handle_delete_job); break;
         case RouteId::cancel_job: add(route, handle_cancel_job); break;
         case RouteId::requeue_job: add(route, handle_requeue_job); break;
-        case RouteId::job_image:
-          add(route, [](HttpContext& c, const Request& q, Response& r) { handle_job_output(c, q, r, v1::OUTPUT_KIND_EXR); });
-          break;
-        case RouteId::job_statistics:
-          add(route, [](HttpContext& c, const Request& q, Response& r) {
-            handle_job_output(c, q, r, v1::OUTPUT_KIND_STATS_JSON);
-          });
-          break;
-        case RouteId::job_preview:
-          add(route, [](HttpContext& c, const Request& q, Response& r) {
-            handle_job_output(c, q, r, v1::OUTPUT_KIND_PREVIEW_PNG);
-          });
-          break;
+        case RouteId::job_image: add_output(route, handle_job_output, v1::OUTPUT_KIND_EXR); break;
+        case RouteId::job_statistics: add_output(route, handle_job_output, v1::OUTPUT_KIND_STATS_JSON); break;
+        case RouteId::job_preview: add_output(route, handle_job_output, v1::OUTPUT_KIND_PREVIEW_PNG); break;
         case RouteId::job_events: add(route, handle_job_events); break;
-        case RouteId::frame_image:
-          add(route, [](HttpContext& c, const Request& q, Response& r) { handle_frame_output(c, q, r, v1::OUTPUT_KIND_EXR); });
-          break;
-        case RouteId::frame_statistics:
-          add(route, [](HttpContext& c, const Request& q, Response& r) {
-            handle_frame_output(c, q, r, v1::OUTPUT_KIND_STATS_JSON);
-          });
-          break;
-        case RouteId::frame_preview:
-          add(route, [](HttpContext& c, const Request& q, Response& r) {
-            handle_frame_output(c, q, r, v1::OUTPUT_KIND_PREVIEW_PNG);
-          });
-          break;
+        case RouteId::frame_image: add_output(route, handle_frame_output, v1::OUTPUT_KIND_EXR); break;
+        case RouteId::frame_statistics: add_output(route, handle_frame_output, v1::OUTPUT_KIND_STATS_JSON); break;
+        case RouteId::frame_preview: add_output(route, handle_frame_output, v1::OUTPUT_KIND_PREVIEW_PNG); break;
         case RouteId::list_methods: add(route, handle_list_methods); break;
         case RouteId::health: add(route, handle_health); break;
         case RouteId::metrics: add(route, handle_metrics); break;

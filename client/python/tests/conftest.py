@@ -53,6 +53,25 @@ def client(server: LocalServer) -> Iterator[dacrt.Client]:
         yield c
 
 
+@pytest.fixture()
+def run(server: LocalServer, monkeypatch: pytest.MonkeyPatch):  # type: ignore[no-untyped-def]
+    """The `dacrt` command against the shared server (Typer's CliRunner): run(*args) -> (exit code, stdout,
+    stderr)."""
+    from typer.testing import CliRunner
+
+    from dacrt.cli import app
+
+    monkeypatch.setenv("DACRT_SERVER", server.url)
+    monkeypatch.delenv("DACRT_TOKEN", raising=False)
+    runner = CliRunner()
+
+    def invoke(*args: str) -> tuple[int, str, str]:
+        result = runner.invoke(app, list(args))
+        return result.exit_code, result.stdout, result.stderr
+
+    return invoke
+
+
 @pytest.fixture(scope="session")
 def bunny() -> Path:
     path = shared_scenes() / "bunny.glb"

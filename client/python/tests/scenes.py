@@ -7,12 +7,24 @@ import struct
 import zipfile
 from pathlib import Path
 
+#: The quad's buffer (4 positions, then 6 indices) and the accessors of both.
+_QUAD_DATA = (b"".join(struct.pack("<3f", *p) for p in [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0),
+                                                        (-1.0, 1.0, 0.0)])
+              + struct.pack("<6H", 0, 1, 2, 0, 2, 3))  # fmt: skip
+_QUAD_ACCESSORS: list[dict[str, object]] = [
+    {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+     "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
+    {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
+]
+_QUAD_VIEWS: list[dict[str, object]] = [
+    {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+    {"buffer": 0, "byteOffset": 48, "byteLength": 12},
+]
+
 
 def write_quad_gltf(folder: Path, *, with_texture: bool = False, buffer_uri: str = "data/quad.bin") -> Path:
     """folder/scene.gltf + folder/<buffer_uri>: an emissive quad facing +z; optionally a texture that is absent."""
-    positions = [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)]
-    indices = [0, 1, 2, 0, 2, 3]
-    data = b"".join(struct.pack("<3f", *p) for p in positions) + struct.pack("<6H", *indices)
+    data = _QUAD_DATA
     (folder / buffer_uri).parent.mkdir(parents=True, exist_ok=True)
     (folder / buffer_uri).write_bytes(data)
     material: dict[str, object] = {"emissiveFactor": [1.0, 1.0, 1.0],
@@ -25,15 +37,8 @@ def write_quad_gltf(folder: Path, *, with_texture: bool = False, buffer_uri: str
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
         "materials": [material],
         "buffers": [{"uri": buffer_uri, "byteLength": len(data)}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
-            {"buffer": 0, "byteOffset": 48, "byteLength": 12},
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-             "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
-            {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
-        ],
+        "bufferViews": _QUAD_VIEWS,
+        "accessors": _QUAD_ACCESSORS,
     }
     if with_texture:
         document["images"] = [{"uri": "textures/missing.png"}]
@@ -57,12 +62,8 @@ def write_animated_gltf(folder: Path, *, seconds: float = 2.0) -> Path:
     [0, seconds] (animation 0 "slide", LINEAR), for frame jobs (frames 0 to seconds x fps)."""
     import base64
 
-    positions = [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)]
-    indices = [0, 1, 2, 0, 2, 3]
-    times = [0.0, seconds]
     moves = [(-0.5, 0.0, 0.0), (0.5, 0.0, 0.0)]
-    data = (b"".join(struct.pack("<3f", *p) for p in positions) + struct.pack("<6H", *indices)
-            + struct.pack("<2f", *times) + b"".join(struct.pack("<3f", *m) for m in moves))  # fmt: skip
+    data = _QUAD_DATA + struct.pack("<2f", 0.0, seconds) + b"".join(struct.pack("<3f", *m) for m in moves)
     document: dict[str, object] = {
         "asset": {"version": "2.0"},
         "scene": 0,
@@ -72,19 +73,12 @@ def write_animated_gltf(folder: Path, *, seconds: float = 2.0) -> Path:
         "materials": [{"emissiveFactor": [1.0, 1.0, 1.0]}],
         "buffers": [{"uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode(),
                      "byteLength": len(data)}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
-            {"buffer": 0, "byteOffset": 48, "byteLength": 12},
-            {"buffer": 0, "byteOffset": 60, "byteLength": 8},
-            {"buffer": 0, "byteOffset": 68, "byteLength": 24},
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-             "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
-            {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
-            {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0], "max": [seconds]},
-            {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"},
-        ],
+        "bufferViews": [*_QUAD_VIEWS, {"buffer": 0, "byteOffset": 60, "byteLength": 8},
+                        {"buffer": 0, "byteOffset": 68, "byteLength": 24}],
+        "accessors": [*_QUAD_ACCESSORS,
+                      {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0],
+                       "max": [seconds]},
+                      {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"}],
         "animations": [{
             "name": "slide",
             "samplers": [{"input": 2, "output": 3, "interpolation": "LINEAR"}],

@@ -16,19 +16,6 @@ from .conftest import tiny_job
 SMALL = ["--width", "16", "--height", "16", "--spp", "1", "--bounces", "2"]
 
 
-@pytest.fixture()
-def run(server: dacrt.LocalServer, monkeypatch: pytest.MonkeyPatch):  # type: ignore[no-untyped-def]
-    monkeypatch.setenv("DACRT_SERVER", server.url)
-    monkeypatch.delenv("DACRT_TOKEN", raising=False)
-    runner = CliRunner()
-
-    def invoke(*args: str) -> tuple[int, str, str]:
-        result = runner.invoke(app, list(args))
-        return result.exit_code, result.stdout, result.stderr
-
-    return invoke
-
-
 def test_render_writes_every_output(run, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     out, stats, preview = tmp_path / "c.exr", tmp_path / "c.json", tmp_path / "c.png"
     code, stdout, stderr = run("render", "cornell", *SMALL, "--method", "afra", "--out", str(out),

@@ -7,10 +7,8 @@ import json
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
 
 import dacrt
-from dacrt.cli import app
 from dacrt.cli._frames import frame_path
 
 from .scenes import write_animated_gltf
@@ -71,19 +69,6 @@ def test_a_bad_range_is_refused_naming_its_field(client: dacrt.Client, tmp_path:
     with pytest.raises(dacrt.BadRequestError) as unknown:
         client.submit(dacrt.RenderJob(scene_id=scene.id, frames=dacrt.FrameRange(end=1, animation="walk"), **SMALL))
     assert unknown.value.field == "frames.animation"
-
-
-@pytest.fixture()
-def run(server: dacrt.LocalServer, monkeypatch: pytest.MonkeyPatch):  # type: ignore[no-untyped-def]
-    monkeypatch.setenv("DACRT_SERVER", server.url)
-    monkeypatch.delenv("DACRT_TOKEN", raising=False)
-    runner = CliRunner()
-
-    def invoke(*args: str) -> tuple[int, str, str]:
-        result = runner.invoke(app, list(args))
-        return result.exit_code, result.stdout, result.stderr
-
-    return invoke
 
 
 CLI_SMALL = ["--width", "16", "--height", "16", "--spp", "1", "--bounces", "1"]

@@ -58,7 +58,7 @@ TEST(OpenApiRoutes, DocumentAndServerAgreeOnEveryRoute) {
   }
   for (const std::string& operation : served) EXPECT_TRUE(documented.count(operation)) << "undocumented: " << operation;
   for (const std::string& operation : documented) EXPECT_TRUE(served.count(operation)) << "not served: " << operation;
-  EXPECT_EQ(served.size(), 17u);
+  EXPECT_EQ(served.size(), 20u);  // 17, and the three routes of a frame job's frames
 }
 
 }  // namespace

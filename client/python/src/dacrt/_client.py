@@ -468,20 +468,10 @@ class Client(_Base):
         while the job runs and after it was cancelled."""
         return self.job(job_id).finished_frames
 
-    def frame_bytes(
-        self,
-        job_id: str,
-        frame: int,
-        file: FrameFile = "image.exr",
-        *,
-        view: str | None = None,
-        exposure: float | None = None,
-        layer: str | None = None,
-    ) -> bytes:
-        """One file of a finished frame; a frame the job lacks or has not finished raises NotFoundError. The
-        preview takes ``view``, ``exposure`` and ``layer`` as :meth:`preview` does."""
-        params = _preview_params(view, exposure, layer)
-        return self._request("GET", _frame_path(job_id, frame, file), params=params).content
+    def frame_bytes(self, job_id: str, frame: int, file: FrameFile = "image.exr") -> bytes:
+        """One file of a finished frame, as the server wrote it; a frame the job lacks or has not finished raises
+        NotFoundError."""
+        return self._request("GET", _frame_path(job_id, frame, file)).content
 
     def frame_image(self, job_id: str, frame: int) -> Image:
         """A frame's EXR as numpy arrays, with dacrt/frame, dacrt/animationTime and dacrt/animation."""
@@ -716,18 +706,8 @@ class AsyncClient(_Base):
     async def frames(self, job_id: str) -> list[FinishedFrame]:
         return (await self.job(job_id)).finished_frames
 
-    async def frame_bytes(
-        self,
-        job_id: str,
-        frame: int,
-        file: FrameFile = "image.exr",
-        *,
-        view: str | None = None,
-        exposure: float | None = None,
-        layer: str | None = None,
-    ) -> bytes:
-        params = _preview_params(view, exposure, layer)
-        return (await self._request("GET", _frame_path(job_id, frame, file), params=params)).content
+    async def frame_bytes(self, job_id: str, frame: int, file: FrameFile = "image.exr") -> bytes:
+        return (await self._request("GET", _frame_path(job_id, frame, file))).content
 
     async def frame_image(self, job_id: str, frame: int) -> Image:
         return read_exr(await self.frame_bytes(job_id, frame))
