@@ -12,7 +12,10 @@ schema-valid and still be refused, rightly, with 400:
   --max-bounces, its hardware threads; GET /v1/methods lists them), which a static document cannot know;
   and a camera pose must be a camera: eye != target, up neither zero nor parallel to the view (CameraPose's
   description says so; JSON Schema cannot compare two fields); and a `referenceJobId` must name a job of this
-  server that has succeeded, with the same width and height (a document cannot list the jobs).
+  server that has succeeded, with the same width and height (a document cannot list the jobs); and a `frames`
+  range must be one the scene's animation can play: a scene with an animation (not the built-in cornell), an
+  `animation` it has, an `end` not past the animation's end at `fps` and not before `start`, at most 10,000
+  frames (a document can neither list a scene's animations nor compare two fields).
 - GET /v1/jobs/{id}/preview.png: an AOV `layer` exists only for a job rendered with aovs: true.
 
 Each filter below drops exactly that finding: the operation, the status, the error's code and its field. Any other
@@ -40,7 +43,11 @@ DELIBERATE: list[tuple[str, str, set[str], str, str]] = [
     ("POST /v1/jobs", "invalid_argument", {"camera.pose.target"}, "must differ from camera.pose.eye", "eye == target"),
     ("POST /v1/jobs", "invalid_argument", {"camera.pose.up"}, "camera.pose.up", "up zero or along the view"),
     ("POST /v1/jobs", "invalid_argument", {"referenceJobId"}, "referenceJobId", "not a succeeded job of this size"),
+    ("POST /v1/jobs", "invalid_argument", {"frames", "frames.end", "frames.animation"}, "frames",
+     "a range the scene's animations cannot play"),
     ("GET /v1/jobs/{id}/preview.png", "invalid_argument", {"layer"}, "aovs: true", "an AOV layer of a job without"),
+    ("GET /v1/jobs/{id}/frames/{frame}/preview.png", "invalid_argument", {"layer"}, "aovs: true",
+     "an AOV layer of a frame of a job without"),
 ]
 
 
