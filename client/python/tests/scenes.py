@@ -22,6 +22,21 @@ _QUAD_VIEWS: list[dict[str, object]] = [
 ]
 
 
+def _quad_document(material: dict[str, object], buffer: dict[str, object]) -> dict[str, object]:
+    """The quad's glTF document: one node, one mesh of `material`, the buffer `buffer` holding _QUAD_DATA first."""
+    return {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "materials": [material],
+        "buffers": [buffer],
+        "bufferViews": list(_QUAD_VIEWS),
+        "accessors": list(_QUAD_ACCESSORS),
+    }
+
+
 def write_quad_gltf(folder: Path, *, with_texture: bool = False, buffer_uri: str = "data/quad.bin") -> Path:
     """folder/scene.gltf + folder/<buffer_uri>: an emissive quad facing +z; optionally a texture that is absent."""
     data = _QUAD_DATA
@@ -29,17 +44,7 @@ def write_quad_gltf(folder: Path, *, with_texture: bool = False, buffer_uri: str
     (folder / buffer_uri).write_bytes(data)
     material: dict[str, object] = {"emissiveFactor": [1.0, 1.0, 1.0],
                                    "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1.0]}}
-    document: dict[str, object] = {
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
-        "materials": [material],
-        "buffers": [{"uri": buffer_uri, "byteLength": len(data)}],
-        "bufferViews": _QUAD_VIEWS,
-        "accessors": _QUAD_ACCESSORS,
-    }
+    document = _quad_document(material, {"uri": buffer_uri, "byteLength": len(data)})
     if with_texture:
         document["images"] = [{"uri": "textures/missing.png"}]
         document["textures"] = [{"source": 0}]
@@ -64,27 +69,22 @@ def write_animated_gltf(folder: Path, *, seconds: float = 2.0) -> Path:
 
     moves = [(-0.5, 0.0, 0.0), (0.5, 0.0, 0.0)]
     data = _QUAD_DATA + struct.pack("<2f", 0.0, seconds) + b"".join(struct.pack("<3f", *m) for m in moves)
-    document: dict[str, object] = {
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
-        "materials": [{"emissiveFactor": [1.0, 1.0, 1.0]}],
-        "buffers": [{"uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode(),
-                     "byteLength": len(data)}],
-        "bufferViews": [*_QUAD_VIEWS, {"buffer": 0, "byteOffset": 60, "byteLength": 8},
-                        {"buffer": 0, "byteOffset": 68, "byteLength": 24}],
-        "accessors": [*_QUAD_ACCESSORS,
-                      {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0],
-                       "max": [seconds]},
-                      {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"}],
-        "animations": [{
-            "name": "slide",
-            "samplers": [{"input": 2, "output": 3, "interpolation": "LINEAR"}],
-            "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}],
-        }],
-    }  # fmt: skip
+    document = _quad_document(
+        {"emissiveFactor": [1.0, 1.0, 1.0]},
+        {"uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode(), "byteLength": len(data)},
+    )
+    document["bufferViews"] = [*_QUAD_VIEWS, {"buffer": 0, "byteOffset": 60, "byteLength": 8},
+                               {"buffer": 0, "byteOffset": 68, "byteLength": 24}]  # fmt: skip
+    document["accessors"] = [
+        *_QUAD_ACCESSORS,
+        {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0], "max": [seconds]},
+        {"bufferView": 3, "componentType": 5126, "count": 2, "type": "VEC3"},
+    ]
+    document["animations"] = [{
+        "name": "slide",
+        "samplers": [{"input": 2, "output": 3, "interpolation": "LINEAR"}],
+        "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}],
+    }]  # fmt: skip
     path = folder / "animated.gltf"
     path.write_text(json.dumps(document))
     return path
