@@ -319,7 +319,8 @@ paths:
       summary: Queue a failed or cancelled job again (no request body)
       description: |
         The job becomes QUEUED again ("requeued by the client" in its history, which is kept; error, timings and
-        statistics cleared; its old output files removed) and runs as a new submission would, at its priority.
+        statistics cleared; its old output files removed) and runs as a new submission would, at its priority. A
+        frame job keeps its finished frames (finishedFrames) and goes on from the first unfinished one.
         409 (failed_precondition) for a job that is queued, running, cancelling or succeeded; 404 when its scene
         was deleted meanwhile; 429 when the queue is full.
       responses:

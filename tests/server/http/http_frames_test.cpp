@@ -179,5 +179,35 @@ TEST_F(HttpFrames, ACancelMidSequenceStopsItAndKeepsTheFinishedFrames) {
   EXPECT_NE(http.get("/v1/jobs/" + id + "/preview.png").status, 200);
 }
 
+TEST_F(HttpFrames, ARequeueAfterACancelGoesOnFromTheFirstUnfinishedFrame) {
+  HttpTestClient http = client();
+  const std::string scene = upload_animated_scene(http);
+  const Json job = submit_job(http, frame_job(scene, {{"start", 0}, {"end", 299}, {"fps", 100}}));
+  ASSERT_TRUE(job.is_object());
+  const std::string id = job["id"];
+  const Json running = wait_until(http, id, [](const Json& j) {
+    return is_final_state(j.value("state", "")) || finished_frames(j).size() >= 2;
+  });
+  ASSERT_EQ(running["state"], "JOB_STATE_RUNNING") << running.dump();
+  ASSERT_EQ(http.cancel(id).status, 200);
+  const Json cancelled = wait_until_final(http, id);
+  ASSERT_EQ(cancelled["state"], "JOB_STATE_CANCELLED") << cancelled.dump();
+  const size_t kept = finished_frames(cancelled).size();
+  const std::string first_stats = http.get(frame_route(id, 0, "stats.json")).body;
+
+  const HttpReply requeued = http.send("POST", "/v1/jobs/" + id + ":requeue");
+  ASSERT_EQ(requeued.status, 200) << requeued;
+  const Json done = wait_until_final(http, id);
+  ASSERT_EQ(done["state"], "JOB_STATE_SUCCEEDED") << done.dump();
+  const std::vector<int> frames = finished_frames(done);
+  ASSERT_EQ(frames.size(), 300u);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i], int(i));
+    EXPECT_EQ(done["finishedFrames"][i]["attempt"], i < kept ? 1 : 2) << i;
+  }
+  EXPECT_EQ(http.get(frame_route(id, 0, "stats.json")).body, first_stats);  // not written again
+  EXPECT_EQ(http.get("/v1/jobs/" + id + "/preview.png").header("Content-Type"), "image/gif");
+}
+
 }  // namespace
 }  // namespace dacrt::server::http_testing
