@@ -1,24 +1,18 @@
 """``dacrt render --frames``: the range's options checked and each finished frame's files downloaded to paths named
-as dacrt-render names them (the first run of ``#`` in a path becomes the zero-padded frame number)."""
+as dacrt-render names them (the first run of ``#`` in a path becomes the zero-padded frame number; the naming is
+dacrt.distributed's, which needs no Ray to import)."""
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import typer
 
 from .._client import Client, FrameFile
+from ..distributed._frames import frame_path, is_sequence_gif
 from ..models import FrameRange, Job
 
-_HASHES = re.compile(r"#+")
-
-
-def frame_path(pattern: str | Path, frame: int) -> Path:
-    """``pattern`` with its first run of ``#`` replaced by ``frame``, zero-padded to the run's length
-    (``walk.####.exr`` -> ``walk.0012.exr``); unchanged when it has none (as dacrt-render's frame_path)."""
-    text = str(pattern)
-    return Path(_HASHES.sub(lambda m: str(frame).zfill(len(m.group(0))), text, count=1))
+__all__ = ["check_patterns", "download_frames", "frame_path", "frame_range"]
 
 
 def frame_range(frames: str | None, fps: float | None, animation: str | None) -> FrameRange | None:
@@ -40,9 +34,7 @@ def check_patterns(frames: FrameRange, paths: dict[str, Path | None]) -> None:
     if len(frames.frames) <= 1:
         return
     for option, path in paths.items():
-        if path is None or "#" in str(path):
-            continue
-        if option == "--preview" and path.suffix.lower() == ".gif":
+        if path is None or "#" in str(path) or (option == "--preview" and is_sequence_gif(path)):
             continue
         raise typer.BadParameter(
             f"'{path}' has no #### for the frame number, so every frame would overwrite it", param_hint=option
@@ -58,7 +50,7 @@ def download_frames(
     per_frame: list[tuple[str, Path, FrameFile]] = [("image", out, "image.exr")]
     if stats is not None:
         per_frame.append(("stats", stats, "stats.json"))
-    gif = preview is not None and "#" not in str(preview) and preview.suffix.lower() == ".gif"
+    gif = is_sequence_gif(preview)
     if preview is not None and not gif:
         per_frame.append(("preview", preview, "preview.png"))
     for kind, pattern, file in per_frame:

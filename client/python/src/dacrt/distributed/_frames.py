@@ -15,11 +15,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..models import RenderJob
 from ._cluster import ClusterInfo, DistributedError, cluster_info, import_ray, require_cpus
 from ._render import PartTiming, Submitted, TaskOptions, gather, submit
 from ._scene import ScenePackage, package_scene
 from ._tasks import TaskResult, render_arguments
+from ..models import RenderJob
 
 _HASHES = re.compile(r"#+")
 
