@@ -37,6 +37,26 @@ inline std::vector<int> finished_frames(const Json& job) {
   return frames;
 }
 
+/// Polls the job until `count` of its frames are finished (or it has ended); returns it then.
+inline Json wait_for_finished_frames(HttpTestClient& http, const std::string& id, size_t count) {
+  return wait_until(http, id, [count](const Json& j) {
+    return is_final_state(j.value("state", "")) || finished_frames(j).size() >= count;
+  });
+}
+
+/// Submits a sequence of frames 0..last at 100 fps (milliseconds a frame) and waits until two are finished: the
+/// job is then far from its end (hundreds of frames), whatever the machine's speed. Its id ("" on failure).
+inline std::string sequence_two_frames_in(HttpTestClient& http, const std::string& scene, int last) {
+  const Json job = submit_job(http, frame_job(scene, {{"start", 0}, {"end", last}, {"fps", 100}}));
+  if (!job.is_object()) return "";
+  const Json running = wait_for_finished_frames(http, job["id"], 2);
+  EXPECT_EQ(running["state"], "JOB_STATE_RUNNING") << running.dump();
+  EXPECT_EQ(running["progress"]["framesTotal"], last + 1);
+  EXPECT_GE(running["progress"]["framesDone"], 2);
+  EXPECT_GT(running["progress"]["fraction"].get<double>(), 0.0);
+  return running["state"] == "JOB_STATE_RUNNING" ? job["id"].get<std::string>() : "";
+}
+
 inline std::string frame_route(const std::string& job_id, int frame, const std::string& file) {
   return "/v1/jobs/" + job_id + "/frames/" + std::to_string(frame) + "/" + file;
 }

@@ -31,9 +31,7 @@ TEST(HttpFramesRestart, KillMidSequenceThenRestartResumesWithoutRenderingFinishe
     const Json job = submit_job(http, frame_job(scene, {{"start", 0}, {"end", 999}, {"fps", 100}}));
     ASSERT_TRUE(job.is_object());
     id = job["id"];
-    const Json running = wait_until(http, id, [](const Json& j) {
-      return is_final_state(j.value("state", "")) || finished_frames(j).size() >= 3;
-    });
+    const Json running = wait_for_finished_frames(http, id, 3);
     ASSERT_EQ(running["state"], "JOB_STATE_RUNNING") << running.dump();
     for (const int frame : finished_frames(running)) {
       const HttpReply stats = http.get(frame_route(id, frame, "stats.json"));

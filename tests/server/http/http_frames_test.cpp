@@ -144,16 +144,8 @@ TEST_F(HttpFrames, ACancelMidSequenceStopsItAndKeepsTheFinishedFrames) {
   HttpTestClient http = client();
   const std::string scene = upload_animated_scene(http);
   // 1000 frames of milliseconds each: far more than can finish between seeing two done and the cancel.
-  const Json job = submit_job(http, frame_job(scene, {{"start", 0}, {"end", 999}, {"fps", 100}}));
-  ASSERT_TRUE(job.is_object());
-  const std::string id = job["id"];
-  const Json running = wait_until(http, id, [](const Json& j) {
-    return is_final_state(j.value("state", "")) || finished_frames(j).size() >= 2;
-  });
-  ASSERT_EQ(running["state"], "JOB_STATE_RUNNING") << running.dump();
-  EXPECT_EQ(running["progress"]["framesTotal"], 1000);
-  EXPECT_GE(running["progress"]["framesDone"], 2);
-  EXPECT_GT(running["progress"]["fraction"].get<double>(), 0.0);
+  const std::string id = sequence_two_frames_in(http, scene, 999);
+  ASSERT_FALSE(id.empty());
 
   const HttpReply cancel = http.cancel(id);
   ASSERT_EQ(cancel.status, 200) << cancel;
@@ -182,13 +174,8 @@ TEST_F(HttpFrames, ACancelMidSequenceStopsItAndKeepsTheFinishedFrames) {
 TEST_F(HttpFrames, ARequeueAfterACancelGoesOnFromTheFirstUnfinishedFrame) {
   HttpTestClient http = client();
   const std::string scene = upload_animated_scene(http);
-  const Json job = submit_job(http, frame_job(scene, {{"start", 0}, {"end", 299}, {"fps", 100}}));
-  ASSERT_TRUE(job.is_object());
-  const std::string id = job["id"];
-  const Json running = wait_until(http, id, [](const Json& j) {
-    return is_final_state(j.value("state", "")) || finished_frames(j).size() >= 2;
-  });
-  ASSERT_EQ(running["state"], "JOB_STATE_RUNNING") << running.dump();
+  const std::string id = sequence_two_frames_in(http, scene, 299);
+  ASSERT_FALSE(id.empty());
   ASSERT_EQ(http.cancel(id).status, 200);
   const Json cancelled = wait_until_final(http, id);
   ASSERT_EQ(cancelled["state"], "JOB_STATE_CANCELLED") << cancelled.dump();
