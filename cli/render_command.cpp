@@ -214,7 +214,7 @@ int run_frames(const RenderOptions& options) {
   // skipped, so that a resumed sequence frames its frames as the first run did.)
   RenderSettings settings = options.settings;
   if (!settings.camera_pose && animated.scene().cameras.empty()) {
-    const RenderScene& first = animated.pose(f.first / f.fps);
+    const RenderScene& first = animated.pose(f.framing_frame.value_or(f.first) / f.fps);
     settings.camera_pose = choose_camera(first, settings);
     print_camera(first, settings);
   }

@@ -89,6 +89,7 @@ const std::vector<std::string>& sweep_only_options() {
 struct RawArguments {
   std::vector<std::string> scenes;
   std::string environment, methods, eye, target, up, view, frames;
+  int framing_frame = 0;
   float fov = CameraPose{}.vertical_fov_degrees;
 };
 
@@ -138,6 +139,12 @@ void add_options(CLI::App& app, RenderOptions& o, RawArguments& raw) {
   app.add_option("--fps", o.frames.fps, "frames per second of --frames")->capture_default_str()->group(job);
   app.add_option("--animation", o.frames.animation, "which animation --frames plays: a name or an index (default: the first)")
       ->option_text("NAME|INDEX")
+      ->group(job);
+  app.add_option("--framing-frame", raw.framing_frame,
+                 "with --frames, without a camera of the scene's or --eye: frame the camera on frame N's pose\n"
+                 "(default: the first of --frames), so that parts of one sequence rendered apart share it")
+      ->check(CLI::NonNegativeNumber)
+      ->option_text("N")
       ->group(job);
   app.add_flag("--resume", o.frames.resume,
                "with --frames and --out: skip the frames whose EXR this same job already wrote (its\n"
@@ -401,12 +408,12 @@ std::string camera_as_options(const CameraPose& pose) {
 
 namespace {
 
-/// --frames A-B[:STEP] (and --fps, --animation, --resume, which need it): the range read and checked; its outputs must
-/// name the frame with a run of '#' when there is more than one.
+/// --frames A-B[:STEP] (and --fps, --animation, --resume, --framing-frame, which need it): the range read and
+/// checked; its outputs must name the frame with a run of '#' when there is more than one.
 void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions& o) {
   FrameOptions& f = o.frames;
   if (!app.count("--frames")) {
-    for (const char* option : {"--fps", "--animation", "--resume"}) {
+    for (const char* option : {"--fps", "--animation", "--resume", "--framing-frame"}) {
       if (app.count(option)) throw std::invalid_argument(std::string(option) + " needs --frames");
     }
     return;
@@ -415,6 +422,7 @@ void resolve_frames(const CLI::App& app, const RawArguments& raw, RenderOptions&
     throw std::invalid_argument("--resume needs --out: the EXRs already written are how it knows what is done");
   }
   f.enabled = true;
+  if (app.count("--framing-frame")) f.framing_frame = raw.framing_frame;
   const command_line::FrameRange range = command_line::parse_frame_range("--frames", raw.frames);
   command_line::check_fps("--fps", f.fps);
   f.first = range.first, f.last = range.last, f.step = range.step;

@@ -1,6 +1,7 @@
 #pragma once
 // The command line of dacrt-render: the scene, the job (RenderSettings), the files to write, and the sweep.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct FrameOptions : command_line::FrameRange {  // first, last, step and frame
   bool enabled = false;
   double fps = 24.0;
   std::string animation;  ///< a name or an index; empty: the first
+  /// --framing-frame: the frame whose pose an automatic camera frames (unset: the first of the range).
+  std::optional<int> framing_frame;
   /// --resume: a frame whose --out EXR already holds it, rendered by this same job, is not rendered again.
   bool resume = false;
 };

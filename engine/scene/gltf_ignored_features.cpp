@@ -16,7 +16,8 @@ void warn_about_ignored_core_features(const tinygltf::Model& model, const std::s
   auto warn = [&](const std::string& text) { warnings.push_back(path + ": " + text); };
   if (!model.animations.empty() && !animated) {
     warn("has " + count_of(model.animations.size(), "animation") +
-         ", which are not played; the nodes are rendered at their static transforms");
+         ": a single frame shows the nodes at their static transforms (a frame range plays them: dacrt-render "
+         "--frames, a job's frames)");
   }
   size_t extra_colors = 0;
   for (const tinygltf::Mesh& mesh : model.meshes) {

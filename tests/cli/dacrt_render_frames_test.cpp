@@ -132,6 +132,30 @@ TEST(DacrtRenderFrames, ResumeSkipsTheFramesThisJobFinishedAndRedoesTheRest) {
   EXPECT_EQ(redone.out.find("done already"), std::string::npos) << redone.out;
 }
 
+TEST(DacrtRenderFrames, AFramingFrameGivesPartsOfOneSequenceTheCameraOfTheWhole) {
+  TempDir dir;
+  const std::string scene = sliding_quad(dir);
+  // No --eye: the camera is framed on the scene. Frame 2 rendered alone, framed on frame 0 as the whole range
+  // 0-2 is, must be the whole range's frame 2; framed on itself, the quad sits where frame 0 shows it.
+  const std::vector<std::string> common = {scene, "--width", "24", "--height", "8", "--spp", "1", "--bounces", "1",
+                                           "--threads", "1", "--environment", "1", "--fps", "1"};
+  const auto render = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), more.begin(), more.end());
+    const CliRun run = run_cli(dir, args);
+    EXPECT_EQ(run.exit_status, 0) << run.err;
+  };
+  render({"--frames", "0-2", "--out", "whole.#.exr"});
+  render({"--frames", "2-2", "--framing-frame", "0", "--out", "part.exr"});
+  render({"--frames", "2-2", "--out", "alone.exr"});
+  const ImageRGBA whole = read_image(dir.file("whole.2.exr")), part = read_image(dir.file("part.exr")),
+                  alone = read_image(dir.file("alone.exr"));
+  EXPECT_EQ(whole.pixels, part.pixels);
+  const double start = covered_centre_x(read_image(dir.file("whole.0.exr")));
+  EXPECT_GT(covered_centre_x(whole), start + 1) << "the quad slides right in the framed sequence";
+  EXPECT_NEAR(covered_centre_x(alone), start, 0.5) << "a frame framed on itself keeps the quad in place";
+}
+
 TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
   TempDir dir;
   const std::string scene = sliding_quad(dir);
@@ -144,6 +168,7 @@ TEST(DacrtRenderFrames, BadRangesAreRefusedNamingTheProblem) {
       {{"--frames", "0-1", "--animation", "run", "--out", "f.#.exr"}, "no animation 'run' (the file has 0 'slide')"},
       {{"--fps", "30", "--out", "f.exr"}, "--fps needs --frames"},
       {{"--resume", "--out", "f.exr"}, "--resume needs --frames"},
+      {{"--framing-frame", "1", "--out", "f.exr"}, "--framing-frame needs --frames"},
       {{"--frames", "0-1", "--resume", "--stats", "f.#.json"}, "--resume needs --out"},
       {{"--frames", "0-1", "--preview", "f.jpg"}, "--preview: 'f.jpg' must end in .png or .gif"},
       {{"--frames", "0-1", "--fps", "400", "--preview", "f.gif"}, "--preview: a GIF shows at most 100 frames per second"},

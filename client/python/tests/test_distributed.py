@@ -20,7 +20,7 @@ from typer.testing import CliRunner
 import dacrt
 from dacrt.cli import app
 
-from .scenes import write_quad_gltf
+from .scenes import write_animated_gltf, write_quad_gltf
 from .test_compare import SCENE_SET
 
 # Every Ray process of these tests binds to and talks to 127.0.0.1 only: Ray's single-machine mode (its default on
@@ -309,3 +309,67 @@ def test_compare_on_ray_reports_what_the_server_run_reports(
             assert run["node"]["node_id"] in {n["node_id"] for n in b["ray"]["nodes"]}
     markdown = (tmp_path / "ray" / "report.md").read_text()
     assert "| afra |" in markdown and "bit-identical: yes" in markdown and "Accuracy vs time" in markdown
+
+
+# -- frame sequences: one task per frame -------------------------------------------------------------------------
+
+FRAME_JOB = {"width": 32, "height": 16, "spp": 2, "bounces": 1, "seed": 5, "method": "ours"}
+
+
+def test_frame_ranges_and_patterns_are_checked_before_ray_starts() -> None:
+    from dacrt.distributed._frames import pattern_problem
+
+    for frames, field in ((dacrt.FrameRange(start=-1, end=2), "frames.start"),
+                          (dacrt.FrameRange(start=3, end=1), "frames.end"),
+                          (dacrt.FrameRange(start=0, end=2, step=0), "frames.step"),
+                          (dacrt.FrameRange(start=0, end=2, fps=0.0), "frames.fps")):  # fmt: skip
+        with pytest.raises(ValueError, match=field):
+            distributed.check_range(frames)
+    several = dacrt.FrameRange(start=0, end=3)
+    assert pattern_problem(several, {"--out": "f.exr", "--preview": None}) == (
+        "--out", "'f.exr' has no #### for the frame number, so every frame would overwrite it")  # fmt: skip
+    assert pattern_problem(several, {"--out": "f.##.exr", "--preview": "walk.gif"}) is None
+    assert pattern_problem(dacrt.FrameRange(start=2, end=2), {"--out": "f.exr"}) is None
+    # A job that leaves the environment unset is black, as on the service (dacrt-render's own default is auto).
+    job = dacrt.RenderJob(scene_id="x")
+    assert distributed.render_arguments(job, threads=1)[-2:] == ["--environment", "0"]
+
+
+def test_frames_on_ray_are_one_task_each_and_equal_local_renders_of_each_frame(
+    cluster: Any, render_binary: Path, tmp_path: Path
+) -> None:
+    scene = write_animated_gltf(tmp_path)
+    result = CliRunner().invoke(app, [
+        "render", str(scene), "--ray", cluster.address, "--render-exe", str(render_binary),
+        "--frames", "0-4:2", "--fps", "2", "--out", str(tmp_path / "f.####.exr"),
+        "--stats", str(tmp_path / "f.####.json"), "--preview", str(tmp_path / "slide.gif"), *_job_args(FRAME_JOB),
+    ])  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    assert "3 frames as 3 tasks" in result.stderr
+    # The same sequence by one local dacrt-render: every frame equal, the automatic camera included.
+    _local_render(render_binary, str(scene), FRAME_JOB, tmp_path / "local.####.exr", "--frames", "0-4:2", "--fps", "2",
+                  "--environment", "0")  # fmt: skip
+    for frame in (0, 2, 4):
+        exr = tmp_path / f"f.{frame:04d}.exr"
+        attributes = dacrt.read_exr(exr).attributes
+        assert attributes["dacrt/frame"] == frame
+        assert attributes["dacrt/animationTime"] == pytest.approx(frame / 2)
+        assert json.loads((tmp_path / f"f.{frame:04d}.json").read_text())["totals"]["primary_rays"] == 32 * 16 * 2
+        assert_same_image(exr, tmp_path / f"local.{frame:04d}.exr")
+    from PIL import Image
+
+    with Image.open(tmp_path / "slide.gif") as gif:
+        assert gif.n_frames == 3
+        assert gif.info["duration"] == 1000  # 2 fps, every 2nd frame: one GIF frame a second
+    assert not list(tmp_path.glob("f.*.png"))  # the previews went into the GIF
+
+
+def test_a_frame_past_the_animation_ends_the_sequence_naming_it(
+    cluster: Any, render_binary: Path, options: TaskOptions, tmp_path: Path
+) -> None:
+    scene = write_animated_gltf(tmp_path, seconds=1.0)
+    job = dacrt.RenderJob.model_validate({"scene_id": str(scene), **FRAME_JOB})
+    past = r"task \d/3 \(frame (28|29|30)\) on .*: --frames: frame (28|29|30) is at .* past the end of animation 0"
+    with pytest.raises(distributed.DistributedError, match=past):
+        distributed.render_frames(scene, job, dacrt.FrameRange(start=28, end=30), tmp_path / "f.##.exr",
+                                  options=options)  # fmt: skip

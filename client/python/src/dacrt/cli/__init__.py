@@ -189,7 +189,7 @@ def render(
     json_output: JsonFlag = False,
 ) -> None:
     """Upload SCENE if it is a file, render it, show the progress and download the outputs (with --ray: render it
-    on a Ray cluster in sample ranges, merged exactly)."""
+    on a Ray cluster in sample ranges, merged exactly; with --ray and --frames, one task per frame)."""
     settings = _settings(ctx)
     output = settings.output(json_output)
     if method is not None and method not in ("afra", "ours", "embree"):
@@ -203,13 +203,19 @@ def render(
         frames=frame_range(frames, fps, animation),
     )  # fmt: skip
     if job_spec.frames is not None:
-        if ray is not None:
-            raise typer.BadParameter("not with --ray (a frame job runs on the server)", param_hint="--frames")
         check_patterns(job_spec.frames, {"--out": out, "--stats": stats, "--preview": preview})
     if ray is not None:
-        from ._ray import render_on_ray
+        from ._ray import render_frames_on_ray, render_on_ray
 
         server_only = {"--name": name, "--label": label, "--priority": priority, "--idempotency-key": idempotency_key}
+        if job_spec.frames is not None:
+            # A sequence on Ray: every frame a task of its own (frames need no merge).
+            if tasks is not None:
+                raise typer.BadParameter("not with --frames (each frame is one task)", param_hint="--tasks")
+            render_frames_on_ray(output, scene, job_spec, ray, out=out, stats=stats, preview=preview,
+                                 render_exe=render_exe, cpus_per_task=cpus_per_task,
+                                 server_only=server_only)  # fmt: skip
+            return
         render_on_ray(output, scene, job_spec, ray, tasks=tasks, out=out, stats=stats, preview=preview,
                       render_exe=render_exe, cpus_per_task=cpus_per_task, server_only=server_only)  # fmt: skip
         return

@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from .._client import Client, FrameFile
-from ..distributed._frames import frame_path, is_sequence_gif
+from ..distributed._frames import frame_path, is_sequence_gif, pattern_problem
 from ..models import FrameRange, Job
 
 __all__ = ["check_patterns", "download_frames", "frame_path", "frame_range"]
@@ -31,14 +31,9 @@ def frame_range(frames: str | None, fps: float | None, animation: str | None) ->
 def check_patterns(frames: FrameRange, paths: dict[str, Path | None]) -> None:
     """More than one frame: every per-frame output path must name the frame with ``#``, else every frame would
     overwrite it; a ``--preview`` ending in .gif without one is the sequence's animated preview instead."""
-    if len(frames.frames) <= 1:
-        return
-    for option, path in paths.items():
-        if path is None or "#" in str(path) or (option == "--preview" and is_sequence_gif(path)):
-            continue
-        raise typer.BadParameter(
-            f"'{path}' has no #### for the frame number, so every frame would overwrite it", param_hint=option
-        )
+    problem = pattern_problem(frames, dict(paths))
+    if problem is not None:
+        raise typer.BadParameter(problem[1], param_hint=problem[0])
 
 
 def download_frames(

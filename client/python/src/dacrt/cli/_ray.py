@@ -1,5 +1,5 @@
 """`dacrt render --ray`: the render's sample ranges as Ray tasks, one progress bar over all samples, and the
-same files a render on the server writes."""
+same files a render on the server writes; with --frames, one task per frame."""
 
 from __future__ import annotations
 
@@ -26,6 +26,72 @@ CpusPerTask = Annotated[
 ]
 
 
+def _check_ray_scene(scene: str, server_only: dict[str, Any]) -> None:
+    from ..distributed import BUILTIN_SCENES
+
+    for option, value in server_only.items():
+        if value:
+            raise typer.BadParameter("a render service's option: not with --ray", param_hint=option)
+    if not Path(scene).is_file() and scene not in BUILTIN_SCENES:  # before Ray starts
+        raise typer.BadParameter(f"{scene}: no such file, and not a built-in scene ({', '.join(BUILTIN_SCENES)})",
+                                 param_hint="SCENE")  # fmt: skip
+
+
+def render_frames_on_ray(
+    output: Output,
+    scene: str,
+    job: RenderJob,
+    address: str,
+    *,
+    out: Path | None,
+    stats: Path | None,
+    preview: Path | None,
+    render_exe: str | None,
+    cpus_per_task: float,
+    server_only: dict[str, Any],
+) -> None:
+    """`dacrt render --ray --frames`: one task per frame, a progress bar over frames, each frame's files as
+    dacrt-render names them."""
+    from ..distributed import PartTiming, TaskOptions, connected, render_frames
+
+    _check_ray_scene(scene, server_only)
+    assert job.frames is not None
+    target = out if out is not None else Path(f"{Path(scene).stem}.####.exr")
+    with handled(), connected(address) as cluster:
+        output.info(cluster.describe())
+        bar = tqdm(total=len(job.frames.frames), unit="frame", desc="frames", disable=not output.progress,
+                   dynamic_ncols=True)  # fmt: skip
+
+        def arrived(frame: int, part: PartTiming) -> None:
+            bar.update(1)
+
+        try:
+            with bar:
+                done = render_frames(scene, job, job.frames, target, stats=stats, preview=preview,
+                                     options=TaskOptions(cpus=cpus_per_task, render_program=render_exe),
+                                     on_frame=arrived)  # fmt: skip
+        except KeyboardInterrupt:
+            output.info("dacrt: interrupted: the sequence's tasks were cancelled")
+            raise typer.Exit(EXIT_INTERRUPTED) from None
+    files: dict[str, list[str] | str] = {}
+    for frame in done.frames:
+        for kind, path in done.files[frame].items():
+            listed = files.setdefault(kind, [])
+            assert isinstance(listed, list)
+            listed.append(str(path))
+    if done.gif is not None:
+        files["preview"] = str(done.gif)
+    if output.json:
+        output.data({"frames": done.frames, "files": files, "wall_seconds": done.wall_seconds,
+                     "nodes": sorted({p.node.hostname for p in done.parts.values()})})  # fmt: skip
+        return
+    nodes = sorted({part.node.hostname for part in done.parts.values()})
+    output.info(f"rendered {done.scene}: {len(done.frames)} frames as {len(done.parts)} tasks on {len(nodes)} "
+                f"node(s) ({', '.join(nodes)}) in {done.wall_seconds:.1f} s")  # fmt: skip
+    for kind, paths in files.items():
+        typer.echo(f"{kind}: {paths if isinstance(paths, str) else ', '.join(paths)}")
+
+
 def render_on_ray(
     output: Output,
     scene: str,
@@ -40,14 +106,9 @@ def render_on_ray(
     cpus_per_task: float,
     server_only: dict[str, Any],
 ) -> None:
-    from ..distributed import BUILTIN_SCENES, DEFAULT_SPP, PartTiming, TaskOptions, connected, render
+    from ..distributed import DEFAULT_SPP, PartTiming, TaskOptions, connected, render
 
-    for option, value in server_only.items():
-        if value:
-            raise typer.BadParameter("a render service's option: not with --ray", param_hint=option)
-    if not Path(scene).is_file() and scene not in BUILTIN_SCENES:  # before Ray starts
-        raise typer.BadParameter(f"{scene}: no such file, and not a built-in scene ({', '.join(BUILTIN_SCENES)})",
-                                 param_hint="SCENE")  # fmt: skip
+    _check_ray_scene(scene, server_only)
     target = out if out is not None else Path(f"{Path(scene).stem}.exr")
     with handled(), connected(address) as cluster:
         output.info(cluster.describe())

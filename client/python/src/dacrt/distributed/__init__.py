@@ -10,7 +10,7 @@ on the driver.
 
 from ._cluster import ClusterInfo, DistributedError, cluster_info, connected
 from ._compare import RayRunner
-from ._frames import DistributedFrames, FrameRange, frame_path, render_frames
+from ._frames import DistributedFrames, check_range, frame_path, render_frames
 from ._merge import MergeError, find_merge_program, merge_parts
 from ._render import DEFAULT_SPP, DistributedRender, PartTiming, TaskOptions, render, sample_ranges
 from ._scene import BUILTIN_SCENES, SceneError, ScenePackage, package_scene
@@ -22,7 +22,6 @@ __all__ = [
     "ClusterInfo",
     "DistributedError",
     "DistributedFrames",
-    "FrameRange",
     "DistributedRender",
     "MergeError",
     "NodeInfo",
@@ -32,6 +31,7 @@ __all__ = [
     "SceneError",
     "ScenePackage",
     "TaskOptions",
+    "check_range",
     "cluster_info",
     "connected",
     "find_merge_program",

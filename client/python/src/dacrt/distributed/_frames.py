@@ -15,54 +15,40 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..models import FrameRange, RenderJob
 from ._cluster import ClusterInfo, DistributedError, cluster_info, import_ray, require_cpus
 from ._render import PartTiming, Submitted, TaskOptions, gather, submit
 from ._scene import ScenePackage, package_scene
 from ._tasks import TaskResult, render_arguments
-from ..models import RenderJob
 
 _HASHES = re.compile(r"#+")
+#: dacrt-render's --fps default (and the service's), for the GIF's rate when the range leaves fps unset.
+DEFAULT_FPS = 24.0
 
 
-@dataclass(frozen=True)
-class FrameRange:
-    """Frames ``start`` to ``end`` (inclusive, every ``step``-th) of an animation, frame n at n / ``fps`` seconds
-    (dacrt-render's --frames, --fps and --animation)."""
+def check_range(frames: FrameRange) -> None:
+    """The checks the service makes on submission (no server sees a Ray sequence): ValueError naming the field.
+    A range past the animation's end is dacrt-render's to refuse, in the first task."""
+    step = frames.step if frames.step is not None else 1
+    if frames.start < 0:
+        raise ValueError(f"frames.start: frame {frames.start} is negative")
+    if frames.end < frames.start:
+        raise ValueError(f"frames.end: {frames.start}-{frames.end} is inverted (the first frame, {frames.start}, "
+                         f"is after the last, {frames.end})")  # fmt: skip
+    if step < 1:
+        raise ValueError(f"frames.step: must be at least 1, got {step}")
+    if frames.fps is not None and not 0 < frames.fps <= 1000:
+        raise ValueError(f"frames.fps: must be in (0, 1000] frames per second, got {frames.fps}")
 
-    start: int
-    end: int
-    step: int = 1
-    fps: float = 24.0
-    animation: str | None = None
 
-    def __post_init__(self) -> None:
-        if self.start < 0:
-            raise ValueError(f"--frames: frame {self.start} is negative")
-        if self.end < self.start:
-            raise ValueError(f"--frames: {self.start}-{self.end} is inverted (the first frame, {self.start}, is after "
-                             f"the last, {self.end})")  # fmt: skip
-        if self.step < 1:
-            raise ValueError(f"--frames: the step must be at least 1, got {self.step}")
-        if not self.fps > 0 or self.fps == float("inf"):
-            raise ValueError(f"--fps: must be positive and finite, got {self.fps}")
-
-    @classmethod
-    def parse(cls, text: str, fps: float = 24.0, animation: str | None = None) -> FrameRange:
-        """``A-B`` or ``A-B:STEP``, as dacrt-render reads --frames."""
-        match = re.fullmatch(r"(-?\d+)-(-?\d+)(?::(-?\d+))?", text.strip())
-        if match is None:
-            raise ValueError(f"--frames: expected A-B or A-B:STEP (frame numbers from 0), got '{text}'")
-        step = int(match.group(3)) if match.group(3) is not None else 1
-        return cls(int(match.group(1)), int(match.group(2)), step, fps, animation)
-
-    @property
-    def numbers(self) -> list[int]:
-        return list(range(self.start, self.end + 1, self.step))
-
-    def arguments(self, frame: int) -> list[str]:
-        """dacrt-render's options for one frame of the range."""
-        args = ["--frames", f"{frame}-{frame}", "--fps", repr(self.fps)]
-        return args + (["--animation", self.animation] if self.animation else [])
+def frame_arguments(frames: FrameRange, frame: int) -> list[str]:
+    """dacrt-render's options for one frame of the range (its fps and animation, else dacrt-render's defaults,
+    which are the service's). An automatic camera frames the range's first frame in every task, as one
+    dacrt-render of the whole range would, so that the frames line up."""
+    args = ["--frames", f"{frame}-{frame}", "--framing-frame", str(frames.start)]
+    if frames.fps is not None:
+        args += ["--fps", repr(frames.fps)]
+    return args + (["--animation", frames.animation] if frames.animation else [])
 
 
 def frame_path(pattern: str | os.PathLike[str], frame: int) -> Path:
@@ -102,14 +88,17 @@ class DistributedFrames:
     arguments: list[str] = field(default_factory=list)
 
 
-def _check_patterns(frames: FrameRange, outputs: dict[str, Path | None]) -> None:
-    if len(frames.numbers) < 2:
-        return
+def pattern_problem(frames: FrameRange, outputs: dict[str, str | os.PathLike[str] | None]) -> tuple[str, str] | None:
+    """(option, message) for the first per-frame output of a sequence of more than one frame whose path does not
+    name the frame with ``#`` (every frame would overwrite it; a ``--preview`` ending in .gif without one is the
+    sequence's animated preview instead); None when all are fine."""
+    if len(frames.frames) < 2:
+        return None
     for option, path in outputs.items():
         if path is None or "#" in os.fspath(path) or (option == "--preview" and is_sequence_gif(path)):
             continue
-        raise DistributedError(f"{option}: '{path}' has no #### for the frame number, so every frame would "
-                               "overwrite it")  # fmt: skip
+        return option, f"'{path}' has no #### for the frame number, so every frame would overwrite it"
+    return None
 
 
 def render_frames(
@@ -130,16 +119,22 @@ def render_frames(
     options = options or TaskOptions()
     ray = import_ray()
     started = time.monotonic()
-    _check_patterns(frames, {"--out": out, "--stats": stats, "--preview": preview})
+    try:
+        check_range(frames)
+    except ValueError as error:
+        raise DistributedError(str(error)) from None
+    problem = pattern_problem(frames, {"--out": out, "--stats": stats, "--preview": preview})
+    if problem is not None:
+        raise DistributedError(f"{problem[0]}: {problem[1]}")
     cluster = cluster_info()
     require_cpus(options.cpus)
     package: ScenePackage = package_scene(scene)
     arguments = render_arguments(job, threads=max(1, int(options.cpus)))
     scene_ref = ray.put(package)
     submitted: dict[int, Submitted] = {}
-    for index, frame in enumerate(frames.numbers):
-        label = f"{index + 1}/{len(frames.numbers)} (frame {frame})"
-        submitted[frame] = submit(scene_ref, arguments + frames.arguments(frame), None, label, options,
+    for index, frame in enumerate(frames.frames):
+        label = f"{index + 1}/{len(frames.frames)} (frame {frame})"
+        submitted[frame] = submit(scene_ref, arguments + frame_arguments(frames, frame), None, label, options,
                                   preview=preview is not None)  # fmt: skip
     frame_of = {id(task): frame for frame, task in submitted.items()}
     parts: dict[int, PartTiming] = {}
@@ -168,8 +163,9 @@ def render_frames(
     gather(list(submitted.values()), options.max_retries, arrived)
     if gif is not None:
         gif.parent.mkdir(parents=True, exist_ok=True)
-        write_gif(gif, [previews[f] for f in frames.numbers], frames.fps / frames.step)
+        fps = frames.fps if frames.fps is not None else DEFAULT_FPS
+        write_gif(gif, [previews[f] for f in frames.frames], fps / (frames.step or 1))
     return DistributedFrames(
-        scene=package.name, frames=frames.numbers, cluster=cluster, parts=parts, files=files, gif=gif,
+        scene=package.name, frames=frames.frames, cluster=cluster, parts=parts, files=files, gif=gif,
         wall_seconds=time.monotonic() - started, arguments=arguments,
     )  # fmt: skip
