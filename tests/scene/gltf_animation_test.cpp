@@ -51,14 +51,14 @@ TEST(GltfAnimation, TranslationChannelMovesTheNodeAndItsChildren) {
   AnimatedFile f;
   f.animate("translation", {0.f, 2.f}, {0.f, 0.f, 0.f, 4.f, 0.f, 0.f});
   const RenderScene still = f.load(std::nullopt);
-  EXPECT_TRUE(any_warning_contains(still, "not played")) << all_warnings(still);
+  EXPECT_TRUE(any_warning_contains(still, "shows the nodes at their static transforms")) << all_warnings(still);
   for (const auto& [time, x] : std::vector<std::pair<double, float>>{{0.0, 0.f}, {0.5, 1.f}, {2.0, 4.f}, {9.0, 4.f}}) {
     const RenderScene s = f.load(time);
     ASSERT_EQ(s.mesh.triangle_count(), 2u);
     EXPECT_FLOAT_EQ(s.mesh.vertex(0, 0).x, x) << "t = " << time;
     EXPECT_FLOAT_EQ(s.mesh.vertex(1, 0).x, x) << "the child follows, t = " << time;
     EXPECT_FLOAT_EQ(s.mesh.vertex(1, 0).z, 5.f);
-    EXPECT_FALSE(any_warning_contains(s, "not played")) << all_warnings(s);
+    EXPECT_FALSE(any_warning_contains(s, "static transforms")) << all_warnings(s);
   }
 }
 
