@@ -107,9 +107,7 @@ std::string write_outputs(const RenderOptions& options, const RenderScene& scene
   const auto note = [&](const std::string& path) { written += (written.empty() ? "" : ", ") + path; };
   if (!options.out_path.empty()) {
     ImageMetadata metadata = output::render_metadata(settings, scene.source, hash, result.statistics.total_ms / 1000.0);
-    metadata.strings.insert(metadata.strings.end(), extra.strings.begin(), extra.strings.end());
-    metadata.ints.insert(metadata.ints.end(), extra.ints.begin(), extra.ints.end());
-    metadata.floats.insert(metadata.floats.end(), extra.floats.begin(), extra.floats.end());
+    metadata.append(extra);
     output::write_render_exr(options.out_path, result, metadata);
     note(options.out_path);
   }
@@ -167,27 +165,13 @@ bool frame_is_done(const std::string& path, const std::string& job_hash, int fra
   } catch (const ImageError&) {
     return false;
   }
-  const auto string_of = [&](const char* key) {
-    for (const auto& [name, value] : metadata.strings)
-      if (name == key) return value;
-    return std::string();
-  };
-  const auto int_of = [&](const char* key) -> std::optional<int> {
-    for (const auto& [name, value] : metadata.ints)
-      if (name == key) return value;
-    return std::nullopt;
-  };
-  const auto float_of = [&](const char* key) -> std::optional<float> {
-    for (const auto& [name, value] : metadata.floats)
-      if (name == key) return value;
-    return std::nullopt;
-  };
   // A file holding only some samples (dacrt/sampleBegin > 0 or fewer than spp) is not a finished frame.
-  const std::optional<int> begin = int_of("dacrt/sampleBegin"), count = int_of("dacrt/sampleCount"),
-                           spp = int_of("dacrt/spp");
+  const std::optional<int> begin = metadata.find_int("dacrt/sampleBegin"), count = metadata.find_int("dacrt/sampleCount"),
+                           spp = metadata.find_int("dacrt/spp");
   const bool whole = (!begin || *begin == 0) && (!count || !spp || *count == *spp);
-  return whole && string_of("dacrt/jobHash") == job_hash && int_of("dacrt/frame") == frame &&
-         string_of("dacrt/animation") == animation && float_of("dacrt/animationTime") == float(time);
+  return whole && metadata.find_string("dacrt/jobHash") == job_hash && metadata.find_int("dacrt/frame") == frame &&
+         metadata.find_string("dacrt/animation") == animation &&
+         metadata.find_float("dacrt/animationTime") == float(time);
 }
 
 /// --frames: the file read once (AnimatedGltfScene), then each frame posed at its time and rendered as one
@@ -236,11 +220,8 @@ int run_frames(const RenderOptions& options) {
     std::fflush(stdout);
     const RenderScene& scene = animated.pose(time);
     RenderResult result = render_with_progress(scene, one.settings, options.progress, "dacrt-render:");
-    ImageMetadata extra;
-    extra.ints = {{"dacrt/frame", frame}};
-    extra.floats = {{"dacrt/animationTime", float(time)}};
-    extra.strings = {{"dacrt/animation", name}};
-    std::string written = write_outputs(one, scene, hash, one.settings, result, std::nullopt, extra);
+    const std::string written =
+        write_outputs(one, scene, hash, one.settings, result, std::nullopt, output::frame_metadata(frame, time, name));
     if (sequence_gif) gif_frames.push_back(std::move(result.color));
     print_summary(scene, one.settings, result, std::nullopt, written);
   }

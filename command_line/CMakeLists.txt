@@ -8,4 +8,6 @@ add_library(dacrt_command_line STATIC
 )
 target_include_directories(dacrt_command_line PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dacrt_command_line PUBLIC CLI11::CLI11)
+# frame_range.cpp: the last frame of an animation is the scene library's rule (what the service applies too).
+target_link_libraries(dacrt_command_line PRIVATE dacrt::scene)
 add_library(dacrt::command_line ALIAS dacrt_command_line)

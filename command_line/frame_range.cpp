@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "scene/gltf_render_scene_loader.h"
+
 namespace dacrt::command_line {
 
 std::vector<int> FrameRange::frames() const {
@@ -35,14 +37,9 @@ void check_fps(const std::string& option, double fps) {
   }
 }
 
-int last_frame_within(double animation_end, double fps) {
-  // 1e-6: a frame that lands on the last keyframe but for rounding (24 fps, 1/24 s keys) is still within it.
-  return int(std::floor(animation_end * fps + 1e-6));
-}
-
 void check_frames_within(const std::string& option, const FrameRange& range, double fps, double animation_end,
                          const std::string& animation_label) {
-  const int last_frame = last_frame_within(animation_end, fps);
+  const int last_frame = dacrt::last_frame_within(animation_end, fps);
   if (range.last <= last_frame) return;
   char text[256];
   std::snprintf(text, sizeof text, "%s: frame %d is at %.4g s, past the end of animation %s (%.4g s: frames 0-%d at --fps %g)",

@@ -21,9 +21,6 @@ FrameRange parse_frame_range(const std::string& option, const std::string& text)
 /// Throws std::invalid_argument naming `option` unless fps is finite and in (0, 1000].
 void check_fps(const std::string& option, double fps);
 
-/// The last frame that still lies within an animation ending at `animation_end` seconds, at `fps`.
-int last_frame_within(double animation_end, double fps);
-
 /// Throws std::invalid_argument naming `option` when range.last lies past the end of the animation called
 /// `animation_label` ("0 'Walk'"), with the time it is at and the frames the animation has.
 void check_frames_within(const std::string& option, const FrameRange& range, double fps, double animation_end,

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,25 @@ struct ImageMetadata {
   std::vector<std::pair<std::string, std::string>> strings;
   std::vector<std::pair<std::string, int>> ints;
   std::vector<std::pair<std::string, float>> floats;
+
+  /// The first attribute of that name and type, if any.
+  std::optional<std::string> find_string(const std::string& name) const { return find(strings, name); }
+  std::optional<int> find_int(const std::string& name) const { return find(ints, name); }
+  std::optional<float> find_float(const std::string& name) const { return find(floats, name); }
+  /// Adds every attribute of `more` after this one's.
+  void append(const ImageMetadata& more) {
+    strings.insert(strings.end(), more.strings.begin(), more.strings.end());
+    ints.insert(ints.end(), more.ints.begin(), more.ints.end());
+    floats.insert(floats.end(), more.floats.begin(), more.floats.end());
+  }
+
+ private:
+  template <typename T>
+  static std::optional<T> find(const std::vector<std::pair<std::string, T>>& list, const std::string& name) {
+    for (const auto& [key, value] : list)
+      if (key == name) return value;
+    return std::nullopt;
+  }
 };
 
 /// An extra image stored as more channels of the same EXR, named as EXR viewers expect:

@@ -23,20 +23,8 @@ struct Part {
   int spp = 0, sample_begin = 0, sample_count = 0;
 };
 
-std::optional<std::string> string_of(const ImageMetadata& m, const std::string& name) {
-  for (const auto& [key, value] : m.strings)
-    if (key == name) return value;
-  return std::nullopt;
-}
-
-std::optional<int> int_of(const ImageMetadata& m, const std::string& name) {
-  for (const auto& [key, value] : m.ints)
-    if (key == name) return value;
-  return std::nullopt;
-}
-
 int required_int(const Part& part, const char* name) {
-  const std::optional<int> value = int_of(part.metadata, name);
+  const std::optional<int> value = part.metadata.find_int(name);
   if (!value) {
     throw MergeError(part.path + ": no " + name + " attribute (not a dacrt-render image, or one written before "
                      "sample ranges)");
@@ -72,12 +60,12 @@ void require_same_job(const Part& a, const Part& b) {
                      a.path + ", " + in_b + " in " + b.path);
   };
   for (const char* name : {"dacrt/sceneHash", "dacrt/method", "dacrt/seed", "dacrt/animation"}) {
-    const std::string x = string_of(a.metadata, name).value_or("(absent)");
-    const std::string y = string_of(b.metadata, name).value_or("(absent)");
+    const std::string x = a.metadata.find_string(name).value_or("(absent)");
+    const std::string y = b.metadata.find_string(name).value_or("(absent)");
     if (x != y) differ(name, x, y);
   }
   for (const char* name : {"dacrt/bounces", "dacrt/spp", "dacrt/frame"}) {
-    const std::optional<int> x = int_of(a.metadata, name), y = int_of(b.metadata, name);
+    const std::optional<int> x = a.metadata.find_int(name), y = b.metadata.find_int(name);
     if (x != y) differ(name, x ? std::to_string(*x) : "(absent)", y ? std::to_string(*y) : "(absent)");
   }
   if (a.channels.width != b.channels.width || a.channels.height != b.channels.height) {
@@ -92,8 +80,8 @@ void require_same_job(const Part& a, const Part& b) {
     };
     differ("the channel list", list(a.channels.names), list(b.channels.names));
   }
-  const std::string x = string_of(a.metadata, "dacrt/jobHash").value_or("(absent)");
-  const std::string y = string_of(b.metadata, "dacrt/jobHash").value_or("(absent)");
+  const std::string x = a.metadata.find_string("dacrt/jobHash").value_or("(absent)");
+  const std::string y = b.metadata.find_string("dacrt/jobHash").value_or("(absent)");
   if (x != y) differ("dacrt/jobHash (camera, environment or AOVs)", x, y);
 }
 

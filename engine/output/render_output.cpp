@@ -35,6 +35,14 @@ ImageMetadata render_metadata(const RenderSettings& settings, const std::string&
   return m;
 }
 
+ImageMetadata frame_metadata(int frame, double animation_time, const std::string& animation_label) {
+  ImageMetadata m;
+  m.ints = {{"dacrt/frame", frame}};
+  m.floats = {{"dacrt/animationTime", float(animation_time)}};
+  m.strings = {{"dacrt/animation", animation_label}};
+  return m;
+}
+
 void write_render_exr(const std::string& path, const RenderResult& result, const ImageMetadata& metadata) {
   std::vector<ExrLayer> layers;
   const auto add_layer = [&](const char* name, std::vector<std::string> channels, const ImageRGBA& image) {

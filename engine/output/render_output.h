@@ -16,6 +16,10 @@ namespace dacrt::output {
 ImageMetadata render_metadata(const RenderSettings& settings, const std::string& scene_source,
                               const std::string& scene_hash, double render_seconds);
 
+/// The attributes of one frame of an animation, as every surface writes them (dacrt-render --frames, the
+/// service's frame jobs): dacrt/frame, dacrt/animationTime (seconds) and dacrt/animation ("0 'Walk'").
+ImageMetadata frame_metadata(int frame, double animation_time, const std::string& animation_label);
+
 /// Writes the colour image plus, when the result has them, the AOV layers albedo.R/G/B, N.X/Y/Z and Z.
 void write_render_exr(const std::string& path, const RenderResult& result, const ImageMetadata& metadata);
 

@@ -54,8 +54,7 @@ const std::vector<AnimationSummary>& AnimatedGltfScene::animations() const { ret
 size_t AnimatedGltfScene::animation_index() const { return state_->chosen; }
 
 std::string AnimatedGltfScene::animation_label() const {
-  const std::string& name = animation().name;
-  return std::to_string(state_->chosen) + (name.empty() ? "" : " '" + name + "'");
+  return dacrt::animation_label(state_->chosen, animation().name);
 }
 
 const RenderScene& AnimatedGltfScene::pose(double seconds) {

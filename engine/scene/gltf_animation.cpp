@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/gltf_accessor_reader.h"
+#include "scene/gltf_render_scene_loader.h"
 #include "scene/triangle_mesh.h"
 
 namespace dacrt::gltf {
@@ -135,7 +136,7 @@ size_t find_animation(const std::vector<std::string>& names, const std::string& 
   }
   std::string list;
   for (size_t a = 0; a < names.size(); ++a) {
-    list += (list.empty() ? "" : ", ") + std::to_string(a) + (names[a].empty() ? "" : " '" + names[a] + "'");
+    list += (list.empty() ? "" : ", ") + animation_label(a, names[a]);
   }
   throw SceneError(source + ": no animation '" + name_or_index + "' (the file has " +
                    (names.empty() ? std::string("none") : list) + ")");

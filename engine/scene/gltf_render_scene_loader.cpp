@@ -158,6 +158,15 @@ std::vector<AnimationSummary> list_animations(const std::string& path) {
   return out;
 }
 
+std::string animation_label(size_t index, const std::string& name) {
+  return std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
+}
+
+int last_frame_within(double end, double fps) {
+  // 1e-6: a frame that lands on the last keyframe but for rounding (24 fps, 1/24 s keys) is still within it.
+  return int(std::floor(end * fps + 1e-6));
+}
+
 size_t choose_animation(const std::vector<AnimationSummary>& animations, const std::string& name_or_index,
                         const std::string& path) {
   std::vector<std::string> names;

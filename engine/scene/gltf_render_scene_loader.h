@@ -70,6 +70,14 @@ struct AnimationSummary {
 };
 std::vector<AnimationSummary> list_animations(const std::string& path);
 
+/// How messages and the EXRs' dacrt/animation name an animation: its index, then its name if it has one
+/// ("0 'Walk'", or "1").
+std::string animation_label(size_t index, const std::string& name);
+
+/// The last frame that still lies within an animation ending at `end` seconds, at `fps` frames per second
+/// (frame n at n / fps; a hair of tolerance for n / fps landing just past a keyframe time written in decimal).
+int last_frame_within(double end, double fps);
+
 /// The index of the animation `name_or_index` names (a decimal index or a name; empty: 0). Throws SceneError
 /// listing the file's animations when none matches.
 size_t choose_animation(const std::vector<AnimationSummary>& animations, const std::string& name_or_index,

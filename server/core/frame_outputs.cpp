@@ -20,14 +20,6 @@ std::filesystem::path sequence_preview_path(const std::filesystem::path& job_fol
   return job_folder / "preview.gif";
 }
 
-ImageMetadata frame_metadata(int frame, double animation_time, const std::string& animation_label) {
-  ImageMetadata extra;
-  extra.ints = {{"dacrt/frame", frame}};
-  extra.floats = {{"dacrt/animationTime", float(animation_time)}};
-  extra.strings = {{"dacrt/animation", animation_label}};
-  return extra;
-}
-
 void write_frame_outputs(const std::filesystem::path& job_folder, int frame, const RenderScene& scene,
                          const std::string& scene_hash, const RenderSettings& settings, const RenderResult& result,
                          const ImageMetadata& frame_attributes) {

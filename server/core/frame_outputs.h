@@ -22,10 +22,6 @@ std::filesystem::path frame_folder(const std::filesystem::path& job_folder, int 
 /// The sequence's animated preview (what the job's preview route serves for a frame job).
 std::filesystem::path sequence_preview_path(const std::filesystem::path& job_folder);
 
-/// The EXR attributes of a frame, as dacrt-render --frames writes them: dacrt/frame, dacrt/animationTime (seconds)
-/// and dacrt/animation ("0 'Walk'").
-ImageMetadata frame_metadata(int frame, double animation_time, const std::string& animation_label);
-
 /// Writes frame `frame`'s three files into frame_folder() durably (the folders too).
 void write_frame_outputs(const std::filesystem::path& job_folder, int frame, const RenderScene& scene,
                          const std::string& scene_hash, const RenderSettings& settings, const RenderResult& result,

@@ -68,10 +68,9 @@ ChosenAnimation choose_frame_animation(const v1::FrameRange& frames, const std::
     refuse("frames.animation", e.what());
   }
   chosen.summary = animations[chosen.index];
-  chosen.label = std::to_string(chosen.index) + (chosen.summary.name.empty() ? "" : " '" + chosen.summary.name + "'");
-  // As dacrt-render: the last frame that still falls inside the animation (a hair of tolerance for n / fps
-  // landing just past a keyframe time written in decimal).
-  const int last_frame = int(std::floor(chosen.summary.end * frames.fps() + 1e-6));
+  chosen.label = animation_label(chosen.index, chosen.summary.name);
+  // As dacrt-render: the last frame that still falls inside the animation.
+  const int last_frame = last_frame_within(chosen.summary.end, frames.fps());
   if (frames.end() > last_frame) {
     char text[256];
     std::snprintf(text, sizeof text,

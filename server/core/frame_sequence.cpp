@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "output/render_output.h"
 #include "render/cancellation.h"
 #include "server/core/frame_outputs.h"
 #include "server/core/frame_range.h"
@@ -91,7 +92,7 @@ FrameSequenceResult render_frame_sequence(SceneStore& scenes, JobStore& jobs, Me
     progress.publish(base + share * kRenderEnd, "write", 0);
     const Clock::time_point write_start = Clock::now();
     write_frame_outputs(run.folder, frame, posed, scene.hash, settings, result,
-                        frame_metadata(frame, time, chosen.label));
+                        output::frame_metadata(frame, time, chosen.label));
     timings.set_write_ms(timings.write_ms() + ms_since(write_start));
     timings.set_render_ms(timings.render_ms() + st.total_ms);
     timings.set_build_ms(timings.build_ms() + st.build_ms);

@@ -33,9 +33,7 @@ void write_job_outputs(const std::filesystem::path& job_folder, const RenderScen
   // As cli/render_command.cpp's write_outputs: the same metadata, exposure and report.
   ImageMetadata metadata =
       output::render_metadata(settings, scene.source, scene_hash, result.statistics.total_ms / 1000.0);
-  metadata.strings.insert(metadata.strings.end(), extra.strings.begin(), extra.strings.end());
-  metadata.ints.insert(metadata.ints.end(), extra.ints.begin(), extra.ints.end());
-  metadata.floats.insert(metadata.floats.end(), extra.floats.begin(), extra.floats.end());
+  metadata.append(extra);
   output::write_render_exr(exr.string(), result, metadata);
   write_png_preview(png.string(), result.color, 0.f);
   write_file_durably(stats, render_report_json(scene, settings, result, vs_reference));
